@@ -18,7 +18,7 @@ $(STAMP): requirements.txt pyproject.toml
 	touch $(STAMP)
 
 book: $(STAMP)
-	$(BIN)/jupyter-book build . -W -n --keep-going
+	$(BIN)/jupyter-book build --all . -W -n --keep-going
 	@echo "The book is at _build/html/index.html"
 
 test: lint unit nbval bookcheck
@@ -34,7 +34,7 @@ nbval: $(STAMP)
 
 bookcheck: $(STAMP)
 	rm -rf _build
-	$(BIN)/jupyter-book build . -W -n --keep-going
+	$(BIN)/jupyter-book build --all . -W -n --keep-going
 
 notebooks: $(STAMP)
 	$(BIN)/python tools/run_notebooks.py

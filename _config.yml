@@ -3,10 +3,13 @@ title: "railride: geometric filtering and ride comfort, reproduced"
 author: railride developers
 copyright: "2026"
 only_build_toc_files: true
-exclude_patterns: [_build, .venv, ".*", "**/.*", "**.ipynb_checkpoints", README.md, tests, benchmarks, tools, railride]
+# The chapters' sources are the MyST notebooks book/*.md; the executed book/*.ipynb beside them are derived
+# (tools/run_notebooks.py) for nbval, papermill and students, and are not built a second time.
+exclude_patterns: [_build, .venv, ".*", "**/.*", "**.ipynb_checkpoints", README.md, tests, benchmarks, tools, railride, "book/*.ipynb"]
 
 execute:
-  # Every build re-runs every notebook, so the HTML always shows the current library.
+  # Every build re-runs every notebook (and `make book` passes --all, so Sphinx re-reads every page):
+  # the HTML always shows the current library.
   execute_notebooks: force
   timeout: 300
   allow_errors: false

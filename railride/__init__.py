@@ -16,25 +16,15 @@ from railride.beam import (
     mode_shape,
     mode_slope,
 )
-from railride.comfort import (
-    COMFORT_SCALE,
-    EN12299_WB,
-    ComfortIndex,
-    WeightingConstants,
-    comfort_category,
-    comfort_grid,
-    comfort_index,
-    weighting_gain,
-    weighting_wa,
-    weighting_wab,
-    weighting_wb,
-)
-from railride.filtering import FilterFamily, filtering_velocities
-from railride.model import DOF_NAMES, ERRATA, system_matrices
-from railride.modes import Mode, modes, natural_frequencies
+from railride.comfort import COMFORT_SCALE, ComfortIndex, comfort_category, comfort_grid, comfort_index
+from railride.geometric import FilterFamily, filtering_velocities
+from railride.modal import Mode, modes, natural_frequencies
+from railride.model import DOF_NAMES, system_matrices
+from railride.paper import ERRATA
 from railride.response import POINTS, PointTransfer, acceleration_psd, point_transfer, rms_acceleration
 from railride.track import TRACK_QUALITY, spatial_psd, track_psd
 from railride.vehicle import PAPER_VEHICLE, Vehicle, vehicle_from_file
+from railride.weighting import EN12299_WB, WeightingConstants, weighting_gain, weighting_wa, weighting_wab, weighting_wb
 
 __all__ = [
     "COMFORT_SCALE",

@@ -8,7 +8,7 @@ eqs. (28)–(31). Two steps, kept apart so each can be tested on its own:
   keeps those deeper than a prominence threshold and refines each location
   with the parabola through the sample and its two neighbours;
 * :func:`match_filtering_velocities` pairs each minimum with the nearest
-  predicted filtering velocity of a set of :class:`~railride.filtering.FilterFamily`
+  predicted filtering velocity of a set of :class:`~railride.geometric.FilterFamily`
   (any equations, any frequencies) and reports the distance.
 
 Nothing here knows about vehicles: the functions work on any curve.
@@ -24,7 +24,7 @@ from numpy.typing import ArrayLike, NDArray
 from scipy.signal import find_peaks
 
 from railride._checks import positive_array
-from railride.filtering import FilterFamily
+from railride.geometric import FilterFamily
 
 __all__ = ["Minima", "FilterMatch", "local_minima", "match_filtering_velocities"]
 

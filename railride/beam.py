@@ -9,15 +9,16 @@ numerically here (``beta L ≈ 4.7300``), never typed in.
 from __future__ import annotations
 
 from functools import cache
+from typing import Protocol
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from scipy.optimize import brentq
 
 from railride._checks import positive_scalar
-from railride.vehicle import Vehicle
 
 __all__ = [
+    "Beam",
     "first_free_free_root",
     "mode_shape",
     "mode_slope",
@@ -25,6 +26,19 @@ __all__ = [
     "bending_frequency",
     "bending_stiffness_for",
 ]
+
+
+class Beam(Protocol):
+    """What the beam functions read of a vehicle: the carbody as a uniform beam (a ``Vehicle`` is one)."""
+
+    @property
+    def carbody_length(self) -> float: ...  # L_c [m]
+
+    @property
+    def mass_per_length(self) -> float: ...  # rho_c [kg/m]
+
+    @property
+    def bending_stiffness(self) -> float: ...  # EI [N m^2]
 
 
 @cache
@@ -37,7 +51,7 @@ def first_free_free_root() -> float:
     return float(brentq(lambda x: np.cos(x) - 1.0 / np.cosh(x), 1.5 * np.pi, 2.0 * np.pi, xtol=1e-14))
 
 
-def _beta(vehicle: Vehicle) -> float:
+def _beta(vehicle: Beam) -> float:
     return first_free_free_root() / vehicle.carbody_length
 
 
@@ -46,7 +60,7 @@ def _shape_ratio(bl: float) -> float:
     return (np.sin(bl) - np.sinh(bl)) / (np.cos(bl) - np.cosh(bl))
 
 
-def mode_shape(vehicle: Vehicle, x: ArrayLike) -> NDArray[np.float64]:
+def mode_shape(vehicle: Beam, x: ArrayLike) -> NDArray[np.float64]:
     """Bending mode shape ``X_c(x)`` of eq. (8), ``x`` in metres from the rear end.
 
     Normalised as printed in the paper: ``X_c(0) = X_c(L) ≈ -2.04``, so that
@@ -59,7 +73,7 @@ def mode_shape(vehicle: Vehicle, x: ArrayLike) -> NDArray[np.float64]:
     return np.sin(bx) + np.sinh(bx) - r * (np.cos(bx) + np.cosh(bx))
 
 
-def mode_slope(vehicle: Vehicle, x: ArrayLike) -> NDArray[np.float64]:
+def mode_slope(vehicle: Beam, x: ArrayLike) -> NDArray[np.float64]:
     """Slope ``dX_c/dx`` of the bending mode (analytic derivative of eq. 8) [1/m]."""
     x = np.asarray(x, dtype=float)
     beta = _beta(vehicle)
@@ -68,7 +82,7 @@ def mode_slope(vehicle: Vehicle, x: ArrayLike) -> NDArray[np.float64]:
     return beta * (np.cos(bx) + np.cosh(bx) - r * (-np.sin(bx) + np.sinh(bx)))
 
 
-def modal_mass(vehicle: Vehicle, n_points: int = 2001) -> float:
+def modal_mass(vehicle: Beam, n_points: int = 2001) -> float:
     """Modal mass ``m_mc = rho_c ∫_0^L X_c(x)² dx`` [kg] (Simpson's rule on ``n_points``)."""
     from scipy.integrate import simpson
 
@@ -76,14 +90,14 @@ def modal_mass(vehicle: Vehicle, n_points: int = 2001) -> float:
     return float(vehicle.mass_per_length * simpson(mode_shape(vehicle, x) ** 2, x=x))
 
 
-def bending_frequency(vehicle: Vehicle) -> float:
+def bending_frequency(vehicle: Beam) -> float:
     """Free–free first bending frequency ``f_c = (βL)² / (2π L²) · sqrt(EI / rho_c)`` [Hz] (eq. 9)."""
     bl = first_free_free_root()
     omega = bl**2 / vehicle.carbody_length**2 * np.sqrt(vehicle.bending_stiffness / vehicle.mass_per_length)
     return float(omega / (2 * np.pi))
 
 
-def bending_stiffness_for(vehicle: Vehicle, f_hz: float) -> float:
+def bending_stiffness_for(vehicle: Beam, f_hz: float) -> float:
     """Bending stiffness ``EI`` [N m²] that puts the free–free bending mode at ``f_hz`` (eq. 9 inverted)."""
     f = positive_scalar("bending frequency f_hz", f_hz, "Hz")
     bl = first_free_free_root()

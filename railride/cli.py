@@ -13,8 +13,8 @@ from collections.abc import Sequence
 from typing import NoReturn
 
 from railride.comfort import DEFAULT_BANDS_HZ, comfort_category, comfort_index
-from railride.filtering import filtering_velocities
-from railride.modes import modes
+from railride.geometric import filtering_velocities
+from railride.modal import modes
 from railride.track import TRACK_QUALITY
 from railride.vehicle import PAPER_VEHICLE, Vehicle, vehicle_from_file
 

@@ -1,11 +1,7 @@
-"""EN 12299 weighting filters and the partial ride comfort index N_MVZ (paper eqs. 19–21, 26–27; Table 2).
+"""The partial ride comfort index N_MVZ of EN 12299 (paper eqs. 26–27) and the comfort classes of Table 2.
 
-The weighting of vertical acceleration is ``W_ab = W_a · W_b``: ``W_a`` is the
-band limiting (second-order Butterworth high-pass at f_1 and low-pass at f_2),
-``W_b`` the frequency weighting proper (acceleration–velocity transition at
-f_3, f_4 and an upward step between f_5 and f_6). Constants and their numbering
-follow EN 12299:2009, Annex A; the paper's eq. (20) reuses ``Q_2`` for the
-low-pass and omits ``Q_3`` (see :data:`railride.model.ERRATA`).
+The acceleration PSD at each point is weighted with ``W_ab`` of EN 12299
+(:mod:`railride.weighting`) and integrated over the point's band.
 
 Under the paper's Gaussian hypothesis the 95 % quantile of the weighted rms is
 ``Phi⁻¹(0.95) ≈ 1.645`` times it, and ``N_MVZ = 6 a_95`` (eqs. 26–27).
@@ -17,21 +13,15 @@ from dataclasses import dataclass, field
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from scipy import signal
 from scipy.stats import norm
 
-from railride._checks import band, positive_array, positive_scalar
+from railride._checks import band, positive_scalar
 from railride.model import system_matrices
 from railride.response import POINTS, PointTransfer, acceleration_psd, band_weights, point_transfer
 from railride.vehicle import Vehicle
+from railride.weighting import EN12299_WB, WeightingConstants, weighting_gain
 
 __all__ = [
-    "WeightingConstants",
-    "EN12299_WB",
-    "weighting_wa",
-    "weighting_wb",
-    "weighting_wab",
-    "weighting_gain",
     "DEFAULT_BANDS_HZ",
     "MAX_DF_HZ",
     "comfort_grid",
@@ -40,73 +30,6 @@ __all__ = [
     "COMFORT_SCALE",
     "comfort_category",
 ]
-
-
-@dataclass(frozen=True)
-class WeightingConstants:
-    """Constants of the EN 12299 vertical weighting ``W_b`` with its band limiting (Annex A numbering).
-
-    Frequencies in Hz. ``q1`` is shared by the high-pass at ``f1`` and the
-    low-pass at ``f2``; ``q2`` belongs to ``f4``, ``q3`` to ``f5``, ``q4`` to ``f6``.
-    """
-
-    f1: float = 0.4
-    f2: float = 100.0
-    q1: float = 0.71
-    f3: float = 16.0
-    f4: float = 16.0
-    q2: float = 0.63
-    f5: float = 2.5
-    q3: float = 0.8
-    f6: float = 4.0
-    q4: float = 0.8
-    k: float = 0.4
-
-    def __post_init__(self) -> None:
-        for name, value in self.__dict__.items():
-            positive_array(name, value, "")
-
-
-EN12299_WB = WeightingConstants()
-"""EN 12299:2009 constants for vertical comfort (W_b), Q_1 = 0.71 ≈ 1/√2."""
-
-
-def _quad(f_hz: float, q: float) -> NDArray[np.float64]:
-    """Coefficients of ``s² + (2π f / q) s + (2π f)²``."""
-    w = 2 * np.pi * f_hz
-    return np.array([1.0, w / q, w**2])
-
-
-def weighting_wa(c: WeightingConstants = EN12299_WB) -> signal.TransferFunction:
-    """Band-limiting filter ``W_a`` (eq. 20): ``s² (2π f2)² / ([s² + …f1…][s² + …f2…])``."""
-    num = np.array([(2 * np.pi * c.f2) ** 2, 0.0, 0.0])
-    den = np.polymul(_quad(c.f1, c.q1), _quad(c.f2, c.q1))
-    return signal.TransferFunction(num, den)
-
-
-def weighting_wb(c: WeightingConstants = EN12299_WB) -> signal.TransferFunction:
-    """Frequency weighting ``W_b`` (eq. 21), static gain ``K``."""
-    gain = 2 * np.pi * c.k * c.f4**2 * c.f6**2 / (c.f3 * c.f5**2)
-    num = gain * np.polymul([1.0, 2 * np.pi * c.f3], _quad(c.f5, c.q3))
-    den = np.polymul(_quad(c.f4, c.q2), _quad(c.f6, c.q4))
-    return signal.TransferFunction(num, den)
-
-
-def weighting_wab(c: WeightingConstants = EN12299_WB) -> signal.TransferFunction:
-    """Vertical comfort weighting ``W_ab = W_a · W_b``."""
-    wa, wb = weighting_wa(c), weighting_wb(c)
-    return signal.TransferFunction(np.polymul(wa.num, wb.num), np.polymul(wa.den, wb.den))
-
-
-def weighting_gain(f_hz: ArrayLike, which: str = "ab", c: WeightingConstants = EN12299_WB) -> NDArray[np.float64]:
-    """Gain ``|H(i 2π f)|`` of ``W_a``, ``W_b`` or ``W_ab`` (``which`` = "a", "b", "ab")."""
-    filters = {"a": weighting_wa, "b": weighting_wb, "ab": weighting_wab}
-    if which not in filters:
-        raise ValueError(f"unknown weighting {which!r}; expected one of 'a', 'b', 'ab'")
-    f = positive_array("f_hz", f_hz, "Hz")
-    tf = filters[which](c)
-    _, h = signal.freqs(tf.num, tf.den, worN=2 * np.pi * np.atleast_1d(f))
-    return np.abs(h).reshape(f.shape)
 
 
 DEFAULT_BANDS_HZ = {"C": (0.5, 10.0), "B1": (0.5, 20.0), "B2": (0.5, 20.0)}

@@ -1,7 +1,8 @@
-"""The paper's published numbers, and ours computed beside them (the reproduction scorecard).
+"""The paper as data: its published numbers, its errata, and ours computed beside them (the scorecard).
 
 The published values live in ``data/published.toml``; :func:`published_values`
-reads them. :func:`reproduce` computes our value for each entry from the
+reads them. Every departure of the library from the printed text lives in
+``data/errata.toml``, read into :data:`ERRATA`. :func:`reproduce` computes our value for each entry from the
 library, and :func:`scorecard` puts both side by side with the deviation and a
 verdict. The tests and the book's scorecard both use these functions, so the
 two cannot drift apart.
@@ -19,11 +20,13 @@ import numpy as np
 
 from railride.beam import bending_frequency, bending_stiffness_for
 from railride.comfort import comfort_index
-from railride.filtering import filtering_velocities
-from railride.modes import natural_frequencies
+from railride.geometric import filtering_velocities
+from railride.modal import natural_frequencies
 from railride.vehicle import PAPER_VEHICLE, Vehicle
 
 __all__ = [
+    "ERRATA",
+    "Erratum",
     "FREQUENCIES_HZ",
     "PAPER_ITEMS",
     "Comparison",
@@ -32,7 +35,10 @@ __all__ = [
     "compare",
     "published_values",
     "reproduce",
+    "resonance_frequencies",
     "scorecard",
+    "scorecard_columns",
+    "errata_columns",
 ]
 
 PAPER_ITEMS = {
@@ -58,6 +64,57 @@ FREQUENCIES_HZ = {"bounce": 1.17, "pitch": 1.53, "bending": 8.0}
 """The resonance frequencies at which the paper evaluates eqs. (28)–(31) (Figs. 7–8)."""
 
 
+def resonance_frequencies(vehicle: Vehicle) -> dict[str, float]:
+    """The carbody resonance frequencies a chapter evaluates filtering and PSD cuts at [Hz].
+
+    For the vehicle of Table 1 these are the paper's own values
+    (:data:`FREQUENCIES_HZ`: 1.17, 1.53 and 8 Hz), so that the reproduced figures
+    are cut where the paper cut them; our coupled modes of that vehicle lie
+    within 1.1 % of them (the scorecard checks it). For any other vehicle they
+    are the vehicle's own carbody modes (:func:`railride.modal.natural_frequencies`).
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+
+    Returns
+    -------
+    dict
+        ``{"bounce": f, "pitch": f, "bending": f}`` in Hz.
+
+    Examples
+    --------
+    >>> resonance_frequencies(PAPER_VEHICLE)
+    {'bounce': 1.17, 'pitch': 1.53, 'bending': 8.0}
+    >>> round(resonance_frequencies(PAPER_VEHICLE.with_bending_frequency(10.0))["bending"], 2)
+    10.08
+    """
+    if not isinstance(vehicle, Vehicle):
+        raise TypeError(f"vehicle must be a Vehicle, got {type(vehicle).__name__}")
+    if vehicle == PAPER_VEHICLE:
+        return dict(FREQUENCIES_HZ)
+    fn = natural_frequencies(vehicle)
+    return {name: float(fn[f"carbody {name}"]) for name in ("bounce", "pitch", "bending")}
+
+
+@dataclass(frozen=True)
+class Erratum:
+    """One departure from the printed paper: where, what was printed, what is used, and why."""
+
+    location: str
+    printed: str
+    implemented: str
+    evidence: str
+
+
+def _data(name: str) -> dict:
+    return tomllib.loads(resources.files("railride").joinpath(f"data/{name}").read_text(encoding="utf-8"))
+
+
+ERRATA: tuple[Erratum, ...] = tuple(Erratum(**entry) for entry in _data("errata.toml")["erratum"])
+"""Every recorded departure from the printed text (``data/errata.toml``; the book shows this table)."""
+
+
 @dataclass(frozen=True)
 class Published:
     """One number the paper states (an entry of ``data/published.toml``)."""
@@ -77,8 +134,7 @@ class Published:
 @cache
 def published_values() -> tuple[Published, ...]:
     """All entries of ``data/published.toml``, in file order."""
-    text = resources.files("railride").joinpath("data/published.toml").read_text(encoding="utf-8")
-    return tuple(Published(**entry) for entry in tomllib.loads(text)["value"])
+    return tuple(Published(**entry) for entry in _data("published.toml")["value"])
 
 
 def _family(vehicle: Vehicle, equation: int, f_hz: float) -> np.ndarray:
@@ -195,3 +251,60 @@ def assert_reproduced(*entry_ids: str, vehicle: Vehicle = PAPER_VEHICLE) -> list
     if failed:
         raise AssertionError("published values not reproduced:\n" + "\n".join(failed))
     return results
+
+
+def scorecard_columns(vehicle: Vehicle = PAPER_VEHICLE) -> dict[str, list[str]]:
+    """The scorecard as table columns (the book's table, and ``reproduce``'s CSV and Markdown).
+
+    For the vehicle of Table 1 every published value is judged (:func:`scorecard`);
+    for any other vehicle the paper's values do not apply: the columns show our
+    value and the verdict says so.
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+
+    Returns
+    -------
+    dict of str to list of str
+        Columns ``id, quantity, where in the paper, paper, ours, unit, deviation, verdict``.
+
+    Examples
+    --------
+    >>> cols = scorecard_columns()
+    >>> len(cols["id"]) == len(published_values()), cols["verdict"][0]
+    (True, 'reproduced (+0.4 %)')
+    """
+    entries = published_values()
+    if vehicle == PAPER_VEHICLE:
+        card = scorecard(vehicle)
+        ours = [c.ours for c in card]
+        deviation = [
+            "—" if c.entry.comparison == "majority" else f"{100 * c.deviation:+.1f} %" for c in card
+        ]
+        verdict = [c.verdict for c in card]
+    else:
+        ours = [reproduce(e.id, vehicle) for e in entries]
+        deviation = ["—"] * len(entries)
+        verdict = ["paper's value does not apply (not the vehicle of Table 1)"] * len(entries)
+    return {
+        "id": [e.id for e in entries],
+        "quantity": [e.quantity for e in entries],
+        "where in the paper": [e.where for e in entries],
+        "paper": [f"{e.value:.4g}" for e in entries],
+        "ours": [f"{x:.4g}" for x in ours],
+        "unit": [e.unit for e in entries],
+        "deviation": deviation,
+        "verdict": verdict,
+    }
+
+
+def errata_columns() -> dict[str, list[str]]:
+    """:data:`ERRATA` as table columns ``location, printed, implemented, evidence``.
+
+    Examples
+    --------
+    >>> len(errata_columns()["location"]) == len(ERRATA)
+    True
+    """
+    return {name: [getattr(e, name) for e in ERRATA] for name in ("location", "printed", "implemented", "evidence")}

@@ -48,6 +48,8 @@ from dataclasses import dataclass, fields
 from pathlib import Path
 from typing import Any
 
+from railride.beam import bending_stiffness_for
+
 __all__ = ["Vehicle", "PAPER_VEHICLE", "load_overrides", "vehicle_from_file"]
 
 # Fields that may be zero (dampers, distances of the suspension plane).
@@ -162,8 +164,6 @@ class Vehicle:
 
     def with_bending_frequency(self, f_hz: float) -> Vehicle:
         """Return a copy whose free–free bending frequency is ``f_hz`` (EI from eq. 9)."""
-        from railride.beam import bending_stiffness_for
-
         return self.replace(bending_stiffness=bending_stiffness_for(self, f_hz))
 
     def as_dict(self) -> dict[str, float]:

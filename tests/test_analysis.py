@@ -10,7 +10,7 @@ import pytest
 
 from railride import PAPER_VEHICLE, filtering_velocities
 from railride.analysis import FilterMatch, local_minima, match_filtering_velocities
-from railride.filtering import FilterFamily
+from railride.geometric import FilterFamily
 
 
 def test_minima_of_a_quartic_with_two_known_roots_are_found_off_grid_exactly():

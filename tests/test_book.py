@@ -73,3 +73,26 @@ def test_notebook_outputs_carry_no_machine_specific_text(nb):
     assert "/work/" not in text and "/home/" not in text and "/tmp/" not in text
     assert not re.search(r"at 0x[0-9a-f]{6,}", text)
     assert not re.search(r"\d{4}-\d{2}-\d{2}T\d{2}:\d{2}", text), "timestamps stored in the notebook"
+
+
+SOURCES = sorted(p for p in (ROOT / "book").glob("*.md") if p.read_text(encoding="utf-8").startswith("---\njupytext:"))
+
+
+def _cell_key(cell):
+    tags = tuple(cell.get("metadata", {}).get("tags", []))
+    return (cell["cell_type"], _source(cell).strip(), tags)
+
+
+def test_every_chapter_has_a_text_source_and_an_executed_notebook():
+    assert {p.stem for p in SOURCES} == {p.stem for p in NOTEBOOKS}
+
+
+@pytest.mark.parametrize("src", SOURCES, ids=[p.name for p in SOURCES])
+def test_executed_notebook_has_the_cells_of_its_text_source(src):
+    import jupytext
+
+    text = jupytext.read(src)
+    stored = json.loads(src.with_suffix(".ipynb").read_text())
+    want = [_cell_key(c) for c in text.cells]
+    got = [_cell_key(c) for c in stored["cells"]]
+    assert got == want, f"{src.with_suffix('.ipynb').name} is stale: run tools/run_notebooks.py {src.stem}"

@@ -1,9 +1,14 @@
-"""Re-execute the book's notebooks in place, so their stored outputs show the current library.
+"""Regenerate the book's executed notebooks from their text sources.
 
-Usage: python tools/run_notebooks.py [NOTEBOOK ...]   (default: every notebook under book/)
+Usage: python tools/run_notebooks.py [CHAPTER ...]   (default: every MyST notebook under book/)
 
-Each notebook runs in a fresh kernel from its own folder; the wall time of each
-is printed (the README's timing table comes from this output).
+Each chapter's source is the MyST Markdown file ``book/CHAPTER.md`` (a jupytext
+notebook, reviewed as a diff); the executed ``book/CHAPTER.ipynb`` beside it is
+derived from it here: read with jupytext, executed in a fresh kernel from the
+``book/`` folder, written without timing metadata. nbval, the download button,
+papermill and students use the ``.ipynb``; ``tests/test_book.py`` fails when the
+two disagree. The wall time of each chapter is printed (the README's timing
+table comes from this output).
 """
 
 from __future__ import annotations
@@ -12,33 +17,43 @@ import sys
 import time
 from pathlib import Path
 
+import jupytext
 import nbformat
 from nbclient import NotebookClient
 
 ROOT = Path(__file__).resolve().parents[1]
+BOOK = ROOT / "book"
 
 
-def run(path: Path) -> float:
-    nb = nbformat.read(path, as_version=4)
+def chapter_sources() -> list[Path]:
+    """The MyST notebooks of the book (Markdown files with a jupytext header)."""
+    return sorted(p for p in BOOK.glob("*.md") if p.read_text(encoding="utf-8").startswith("---\njupytext:"))
+
+
+def run(source: Path) -> float:
+    """Execute ``source`` (a ``.md`` notebook) and write the ``.ipynb`` beside it; return the wall time [s]."""
+    nb = jupytext.read(source)
     start = time.perf_counter()
     client = NotebookClient(
-        nb, timeout=600, kernel_name="python3", record_timing=False, resources={"metadata": {"path": str(path.parent)}}
+        nb, timeout=600, kernel_name="python3", record_timing=False, resources={"metadata": {"path": str(BOOK)}}
     )
     client.execute()
     elapsed = time.perf_counter() - start
     for cell in nb.cells:  # no dates in the stored notebook: keep diffs to what changed
         cell.metadata.pop("execution", None)
-    nbformat.write(nb, path)
+    nb.metadata.get("jupytext", {}).pop("text_representation", None)
+    nbformat.write(nb, source.with_suffix(".ipynb"))
     return elapsed
 
 
 def main(argv: list[str]) -> int:
-    paths = [Path(p) for p in argv] or sorted(p for p in (ROOT / "book").glob("*.ipynb"))
+    names = [Path(a).stem for a in argv]
+    sources = [BOOK / f"{n}.md" for n in names] if names else chapter_sources()
     total = 0.0
-    for path in paths:
-        elapsed = run(path)
+    for source in sources:
+        elapsed = run(source)
         total += elapsed
-        print(f"{path.name:32s} {elapsed:6.1f} s")
+        print(f"{source.stem:32s} {elapsed:6.1f} s")
     print(f"{'total':32s} {total:6.1f} s")
     return 0
 

@@ -1,0 +1,239 @@
+"""What every chapter of the book does first and last: its vehicle, its shared style, its glued numbers.
+
+The book's chapters are notebooks whose first code cell (tagged ``parameters``,
+the papermill convention) names their inputs, at least ``vehicle_file``: a
+JSON/TOML override file in the format of the command line's ``--vehicle``, or
+``None`` for the paper's Table 1. The functions here turn those parameters
+into a vehicle, say in words which vehicle a chapter runs, glue the numbers
+the prose quotes (one dict per section) and compare with the paper only where
+the paper's values apply: to the vehicle of Table 1.
+
+Nothing here is physics; it keeps the notebooks short and uniform.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from railride.paper import Comparison, assert_reproduced, published_values, reproduce
+from railride.plotting import apply_house_style
+from railride.vehicle import PAPER_VEHICLE, Vehicle, vehicle_from_file
+
+__all__ = [
+    "setup",
+    "chapter_vehicle",
+    "is_paper_vehicle",
+    "vehicle_changes",
+    "describe_vehicle",
+    "glue_values",
+    "compare_with_paper",
+]
+
+
+def setup() -> None:
+    """Apply the book's plotting style and show every table cell in full (no "..." truncation)."""
+    import pandas as pd
+
+    apply_house_style()
+    pd.set_option("display.max_colwidth", None)
+    pd.set_option("display.max_columns", None)
+    pd.set_option("display.width", 200)
+
+
+def chapter_vehicle(vehicle_file: str | Path | None) -> Vehicle:
+    """The vehicle a chapter runs: Table 1, or Table 1 with the overrides of ``vehicle_file``.
+
+    Parameters
+    ----------
+    vehicle_file : str, Path or None
+        A JSON or TOML file of parameter overrides (SI units, the format of
+        ``python -m railride ... --vehicle FILE``), or ``None`` for the paper's vehicle.
+
+    Returns
+    -------
+    Vehicle
+
+    Raises
+    ------
+    ValueError
+        If the file cannot be read or an override is refused (the message names the file and the key).
+    TypeError
+        If ``vehicle_file`` is neither ``None``, a string nor a path.
+
+    Examples
+    --------
+    >>> chapter_vehicle(None) is PAPER_VEHICLE
+    True
+    """
+    if vehicle_file is None:
+        return PAPER_VEHICLE
+    if not isinstance(vehicle_file, (str, Path)):
+        raise TypeError(f"vehicle_file must be None or a file path, got {type(vehicle_file).__name__}")
+    return vehicle_from_file(vehicle_file)
+
+
+def is_paper_vehicle(vehicle: Vehicle) -> bool:
+    """Whether ``vehicle`` has exactly the parameters of Table 1 (with the library's bending damping).
+
+    Examples
+    --------
+    >>> is_paper_vehicle(PAPER_VEHICLE), is_paper_vehicle(PAPER_VEHICLE.replace(carbody_mass=40e3))
+    (True, False)
+    """
+    if not isinstance(vehicle, Vehicle):
+        raise TypeError(f"vehicle must be a Vehicle, got {type(vehicle).__name__}")
+    return vehicle == PAPER_VEHICLE
+
+
+def vehicle_changes(vehicle: Vehicle) -> dict[str, tuple[float, float]]:
+    """Fields where ``vehicle`` differs from Table 1: name -> (this vehicle's value, Table 1's value).
+
+    Examples
+    --------
+    >>> vehicle_changes(PAPER_VEHICLE.replace(carbody_mass=40e3))
+    {'carbody_mass': (40000.0, 34000.0)}
+    """
+    if not isinstance(vehicle, Vehicle):
+        raise TypeError(f"vehicle must be a Vehicle, got {type(vehicle).__name__}")
+    ours, paper = vehicle.as_dict(), PAPER_VEHICLE.as_dict()
+    return {k: (ours[k], paper[k]) for k in ours if ours[k] != paper[k]}
+
+
+def describe_vehicle(vehicle: Vehicle) -> str:
+    """One sentence naming the vehicle a chapter runs, for its prose (glued as text).
+
+    Examples
+    --------
+    >>> describe_vehicle(PAPER_VEHICLE)
+    'the vehicle of Table 1 of the paper'
+    >>> print(describe_vehicle(PAPER_VEHICLE.replace(carbody_mass=40.8e3)))
+    a vehicle other than the paper's: Table 1 with carbody_mass = 40800 (Table 1: 34000)
+    """
+    changes = vehicle_changes(vehicle)
+    if not changes:
+        return "the vehicle of Table 1 of the paper"
+    listed = ", ".join(f"{k} = {new:.6g} (Table 1: {old:.6g})" for k, (new, old) in changes.items())
+    return f"a vehicle other than the paper's: Table 1 with {listed}"
+
+
+def _plain(name: str, value: Any) -> Any:
+    if isinstance(value, (bool, np.bool_)):
+        raise TypeError(f"glued value {name!r} is a bool; glue a number or a string")
+    if isinstance(value, (int, np.integer)):
+        return int(value)
+    if isinstance(value, (float, np.floating)):
+        out = float(value)
+        if not np.isfinite(out):
+            raise ValueError(f"glued value {name!r} is not finite: {out!r}")
+        return out
+    if isinstance(value, str):
+        return value
+    raise TypeError(f"glued value {name!r} must be a number or a string, got {type(value).__name__}")
+
+
+def glue_values(values: Mapping[str, Any], *, digits: int = 4) -> str:
+    """Glue every ``name: value`` of ``values`` for the prose (myst-nb ``{glue:text}``) and list them.
+
+    Numbers are glued as plain Python ``int``/``float`` (so ``{glue:text}`name:.2f``` formats
+    them) and strings as text. The returned listing, one ``name = value`` per line
+    rounded to ``digits`` significant digits, is what the chapter prints in a
+    cell whose output is hidden in the HTML (tag ``remove-output``): nbval
+    compares it, so a changed number is reported by name.
+
+    Parameters
+    ----------
+    values : mapping of str to number or str
+        Glue keys and values; keys must be unique across the whole book.
+    digits : int
+        Significant digits of the listing.
+
+    Returns
+    -------
+    str
+        The listing, sorted by name.
+
+    Raises
+    ------
+    TypeError
+        If a value is not a number or a string (a bool is refused).
+    ValueError
+        If a number is not finite.
+
+    Examples
+    --------
+    >>> print(glue_values({"f_bounce_hz": 1.1748, "n_points": 3}, digits=3))  # doctest: +SKIP
+    f_bounce_hz = 1.17
+    n_points = 3
+    """
+    from myst_nb import glue
+
+    lines = []
+    for name in sorted(values):
+        value = _plain(name, values[name])
+        glue(name, value, display=False)
+        shown = f"{value:.{digits}g}" if isinstance(value, float) else str(value)
+        lines.append(f"{name} = {shown}")
+    return "\n".join(lines)
+
+
+def compare_with_paper(vehicle: Vehicle, *entry_ids: str) -> Any:
+    """Our values of published quantities, compared with the paper's only for the paper's vehicle.
+
+    For the vehicle of Table 1 the comparison is enforced (``AssertionError``
+    naming every entry outside its recorded tolerance, see
+    :func:`railride.paper.assert_reproduced`) and a table with the paper's
+    value, ours, the deviation and the verdict is returned. For any other
+    vehicle the paper's values do not apply: the table shows our values only,
+    and its verdict column says so.
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+    *entry_ids : str
+        Ids of ``data/published.toml`` (see :func:`railride.paper.published_values`).
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per entry, indexed by the quantity. For another vehicle one
+        line is also printed: "The paper's values do not apply: ...".
+
+    Raises
+    ------
+    ValueError
+        For an unknown id.
+    AssertionError
+        For the paper's vehicle, if a value is no longer reproduced as recorded.
+    """
+    import pandas as pd
+
+    by_id = {e.id: e for e in published_values()}
+    unknown = [i for i in entry_ids if i not in by_id]
+    if unknown:
+        raise ValueError(f"no published value with id(s) {', '.join(unknown)}")
+    if is_paper_vehicle(vehicle):
+        rows: list[Comparison] = assert_reproduced(*entry_ids)
+        table = pd.DataFrame(
+            {
+                "paper": [f"{c.entry.value:.4g}" for c in rows],
+                "ours": [f"{c.ours:.4g}" for c in rows],
+                "unit": [c.entry.unit for c in rows],
+                "verdict": [c.verdict for c in rows],
+            },
+            index=pd.Index([c.entry.quantity for c in rows], name="quantity"),
+        )
+        return table
+    print(f"The paper's values do not apply: this chapter runs {describe_vehicle(vehicle)}.")
+    ours = [reproduce(i, vehicle) for i in entry_ids]
+    return pd.DataFrame(
+        {
+            "ours": [f"{x:.4g}" for x in ours],
+            "unit": [by_id[i].unit for i in entry_ids],
+            "verdict": ["paper's value does not apply (not the vehicle of Table 1)"] * len(entry_ids),
+        },
+        index=pd.Index([by_id[i].quantity for i in entry_ids], name="quantity"),
+    )
