@@ -1,8 +1,23 @@
-"""Input validation shared by the public functions: clear ``ValueError`` messages, SI conversion."""
+"""The one rule of railride, enforced here: a result is finite and means what it says, or the call is refused.
+
+Every public function validates its arguments with the helpers below and checks
+its result with :func:`finite_result`. A refusal is
+
+* ``TypeError`` when an argument has the wrong *type* (a bool, a string, a
+  complex number, ``None``, an object that is not a vehicle …), and
+* ``ValueError`` when it has the right type but a value the model cannot give a
+  meaning to (empty, not finite, outside the accepted range, a grid too coarse
+  for the answer asked of it …),
+
+with a message that names the argument (or field), the value and the rule.
+The accepted ranges of the arguments are the constants of this module; the
+physical ranges of the vehicle parameters are :data:`railride.vehicle.PARAMETER_RANGES`.
+"""
 
 from __future__ import annotations
 
 import numbers
+from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -10,36 +25,222 @@ from numpy.typing import ArrayLike, NDArray
 KMH = 1 / 3.6
 """One km/h in m/s."""
 
+SPEED_RANGE_KMH = (1.0, 600.0)
+"""Accepted running speeds [km/h]. The upper bound is above the wheel–rail speed record (574.8 km/h, 2007):
+nothing faster runs on rails. Below 1 km/h a vehicle is not *running* in the sense of EN 12299 (the paper's
+sweeps start at 20 km/h), every wavelength of the comfort band is shorter than 0.6 m, far outside the track
+spectrum of eq. (2), and the wheelset delays ``d / V`` grow so large that the frequency grid would need
+tens of thousands of nodes to follow them."""
 
-def positive_array(name: str, values: ArrayLike, unit: str) -> NDArray[np.float64]:
-    """``values`` as a float array, or ``ValueError`` naming ``name`` if any entry is not finite and > 0."""
+FREQUENCY_RANGE_HZ = (1e-4, 1e3)
+"""Accepted frequencies [Hz]. 1e-4 Hz (a period of almost 3 hours) is quasi-static for every mode of the
+model; 1 kHz is ten times the EN 12299 band limit f_2 = 100 Hz and far above what a model with rigid bogies
+and one bending mode can describe. Outside this range the results would be finite only by accident
+(overflowing filtering velocities, underflowing PSDs)."""
+
+N_MAX_RANGE = (1, 10_000)
+"""Accepted ``n_max`` for the filtering velocities (the paper uses 15). At ``n = 10 000`` every filtering
+velocity of an accepted vehicle at 8 Hz is below 0.2 km/h; the bound also keeps the output small."""
+
+STEP_RANGE_HZ = (1e-5, 0.1)
+"""Accepted spacing ``df_hz`` of a comfort grid [Hz]: coarser grids miss the resonance peaks and the
+filtering notches (on a 0.5 Hz grid N_MVZ is off by several per cent); finer than 1e-5 Hz would need
+millions of nodes over the 0.5–20 Hz band."""
+
+MIN_DAMPING_RATIO = 1e-3
+"""Floor on the damping ratio of every mode before a response is integrated. Below 0.1 % of critical the
+resonance is so sharp that N_MVZ is dominated by an idealisation (measured carbody structural damping is
+1–3 %, suspension modes are damped 5–40 %); at zero it is unbounded. Such a mode is refused as undamped."""
+
+STEPS_PER_HALF_POWER_WIDTH = 4
+"""Grid steps required across the half-power width ``2 zeta f_n`` of every resonance that is integrated.
+With 4, halving the grid changes N_MVZ by less than 0.1 % for every accepted vehicle (tested with random
+vehicles in tests/test_properties.py); the trapezoid error of a sampled resonance peak falls like
+``exp(-2 pi zeta f_n / df)``."""
+
+STEPS_PER_DELAY_PERIOD = 4
+"""Grid steps required per period ``V / (2 (a_c + a_b))`` [Hz] of the ripple that the wheelset delays put
+into the response (the longest delay is between wheelsets 1 and 4); at low speed this ripple, not the
+resonances, sets the grid spacing."""
+
+MAX_CONDITION_NUMBER = 1e11
+"""Largest condition number accepted for the mass-normalised dynamic stiffness
+``M^-1/2 (K - omega^2 M + i omega C) M^-1/2`` on a frequency grid. The solve loses about ``log10(kappa)`` of
+the 16 digits of a double; at the limit the relative error ``kappa * eps`` is 1e-5, a hundred times below
+the 0.1 % grid tolerance of N_MVZ."""
+
+MAX_EIGENVALUE_SPREAD = 1e10
+"""Largest ratio ``max |lambda| / min |lambda|`` of the state-space eigenvalues accepted by the modal
+analysis: the eigenvalue solver perturbs every eigenvalue by about ``eps max |lambda|``, so beyond this
+ratio the slowest mode keeps fewer than 6 correct digits."""
+
+MESSAGE_LIMIT = 300
+"""No error message is longer than this many characters (long values are cut with '…')."""
+
+
+def short(text: str, limit: int = 60) -> str:
+    """``text`` cut to at most ``limit`` characters, with '…' where it was cut."""
+    text = str(text)
+    return text if len(text) <= limit else text[: max(limit - 1, 0)] + "…"
+
+
+def show(value: object, limit: int = 60) -> str:
+    """A short ``repr`` of ``value`` for an error message (never longer than ``limit`` characters)."""
     try:
-        arr = np.asarray(values, dtype=float)
-    except (TypeError, ValueError):
-        raise ValueError(f"{name} must be a number or an array of numbers in {unit}, got {values!r}") from None
+        text = repr(value)
+    except Exception:  # a hostile __repr__ must not replace the real error
+        text = f"<{type(value).__name__}>"
+    return short(text, limit)
+
+
+def _kind(value: object) -> str:
+    return type(value).__name__
+
+
+def real_array(name: str, values: ArrayLike, unit: str, *, allow_empty: bool = False) -> NDArray[np.float64]:
+    """``values`` as a float array of real numbers, or ``TypeError`` naming ``name``.
+
+    Refuses ``None``, bools, strings, bytes, complex numbers, objects and
+    ragged sequences (``TypeError``) and empty arrays (``ValueError``, unless
+    ``allow_empty``). The values are not checked for finiteness here.
+    """
+    if isinstance(values, numbers.Real) and not isinstance(values, (bool, np.bool_)):
+        try:
+            return np.asarray(float(values))
+        except OverflowError:
+            raise ValueError(f"{name} = {show(values)} {unit} is too large for a float") from None
+    if values is None or isinstance(values, (bool, np.bool_, str, bytes, complex, np.complexfloating, dict)):
+        raise TypeError(f"{name} must be a real number or an array of real numbers in {unit}, got {show(values)}")
+    try:
+        arr = np.asarray(values)
+    except (TypeError, ValueError, OverflowError):
+        raise TypeError(f"{name} must be a real number or an array of real numbers in {unit}, got {show(values)}") \
+            from None
+    if arr.dtype.kind not in "iuf":
+        what = {"b": "bools", "c": "complex numbers", "U": "strings", "S": "bytes"}.get(arr.dtype.kind, "objects")
+        raise TypeError(f"{name} must hold real numbers in {unit}, got {what}: {show(values)}")
+    if not isinstance(values, np.ndarray) and arr.dtype.kind in "iuf":
+        # a list like [True, 250.0] converts silently to numbers: refuse the bools in it
+        flat = np.asarray(values, dtype=object).ravel()
+        if any(isinstance(v, (bool, np.bool_)) for v in flat):
+            raise TypeError(f"{name} must hold real numbers in {unit}, not bools: {show(values)}")
+    if arr.size == 0 and not allow_empty:
+        raise ValueError(f"{name} must not be empty")
+    try:
+        return arr.astype(float)
+    except OverflowError:
+        raise ValueError(f"{name} holds a number too large for a float: {show(values)}") from None
+
+
+def positive_array(name: str, values: ArrayLike, unit: str, *, allow_empty: bool = False) -> NDArray[np.float64]:
+    """``values`` as a float array whose every entry is finite and > 0, or ``TypeError`` / ``ValueError``."""
+    arr = real_array(name, values, unit, allow_empty=allow_empty)
     bad = ~np.isfinite(arr) | (arr <= 0)
     if np.any(bad):
-        first = arr[bad].flat[0] if arr.ndim else arr.item()
-        raise ValueError(f"{name} must be finite and > 0 {unit}, got {first!r}")
+        first = arr[bad].flat[0]
+        raise ValueError(f"{name} must be finite and > 0 {unit}, got {float(first)!r}")
     return arr
 
 
+def ranged_array(name: str, values: ArrayLike, unit: str, limits: tuple[float, float], what: str,
+                 reason: str) -> NDArray[np.float64]:
+    """``values`` finite, > 0 and within ``limits`` (inclusive), or an error naming ``name``, the value and the range."""
+    arr = positive_array(name, values, unit)
+    lo, hi = limits
+    if np.any(arr < lo):
+        first = float(arr[arr < lo].flat[0])
+        raise ValueError(f"{name} = {first:.6g} {unit} is below the smallest accepted {what}, {lo:g} {unit} ({reason})")
+    if np.any(arr > hi):
+        first = float(arr[arr > hi].flat[0])
+        raise ValueError(f"{name} = {first:.6g} {unit} is above the largest accepted {what}, {hi:g} {unit} ({reason})")
+    return arr
+
+
+def scalar(name: str, value: object, unit: str) -> float:
+    """One real number (not a bool, a string, complex or an array), or ``TypeError`` naming ``name``."""
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Real):
+        raise TypeError(f"{name} must be a single real number in {unit}, got {_kind(value)} {show(value)}")
+    return float(real_array(name, value, unit))
+
+
 def positive_scalar(name: str, value: object, unit: str) -> float:
-    """One finite number > 0, or ``ValueError`` naming ``name`` (arrays and non-numbers are refused)."""
-    if isinstance(value, bool) or not isinstance(value, numbers.Real):
-        raise ValueError(f"{name} must be a single number in {unit}, got {value!r}")
+    """One finite number > 0, or ``TypeError`` (wrong type) / ``ValueError`` (wrong value) naming ``name``."""
+    scalar(name, value, unit)
     return float(positive_array(name, value, unit))
 
 
-def speed_ms(speed_kmh: ArrayLike) -> NDArray[np.float64]:
-    """Validated speed in m/s from km/h."""
-    return positive_array("speed_kmh", speed_kmh, "km/h") * KMH
+def speed_kmh(speed: ArrayLike, name: str = "speed_kmh") -> NDArray[np.float64]:
+    """Validated running speed(s) in km/h, within :data:`SPEED_RANGE_KMH`."""
+    return ranged_array(name, speed, "km/h", SPEED_RANGE_KMH, "speed",
+                        "the model is for running vehicles, below the wheel-rail speed record")
 
 
-def band(name: str, lo_hz: float, hi_hz: float) -> tuple[float, float]:
-    """A validated frequency band ``0 < lo < hi`` in Hz."""
-    lo = positive_scalar(f"{name} lower edge", lo_hz, "Hz")
-    hi = positive_scalar(f"{name} upper edge", hi_hz, "Hz")
+def speed_ms(speed: ArrayLike, name: str = "speed_kmh") -> NDArray[np.float64]:
+    """Validated speed in m/s from km/h (see :func:`speed_kmh`)."""
+    return speed_kmh(speed, name) * KMH
+
+
+def frequency(name: str, f_hz: ArrayLike) -> NDArray[np.float64]:
+    """Validated frequency (or array of frequencies) in Hz, within :data:`FREQUENCY_RANGE_HZ`."""
+    return ranged_array(name, f_hz, "Hz", FREQUENCY_RANGE_HZ, "frequency",
+                        "quasi-static below, beyond the model's validity above")
+
+
+def frequency_scalar(name: str, f_hz: object) -> float:
+    """One validated frequency in Hz (see :func:`frequency`)."""
+    scalar(name, f_hz, "Hz")
+    return float(frequency(name, f_hz))
+
+
+def frequency_grid(name: str, f_hz: ArrayLike) -> NDArray[np.float64]:
+    """A validated frequency grid: one-dimensional, non-empty, strictly ascending, every node in range [Hz]."""
+    f = np.atleast_1d(frequency(name, f_hz))
+    if f.ndim != 1:
+        raise ValueError(f"{name} must be one-dimensional, got shape {f.shape}")
+    if f.size > 1 and np.any(np.diff(f) <= 0):
+        i = int(np.flatnonzero(np.diff(f) <= 0)[0])
+        raise ValueError(f"{name} must be strictly ascending, got {f[i]:.6g} Hz followed by {f[i + 1]:.6g} Hz")
+    return f
+
+
+def whole_number(name: str, value: object, limits: tuple[int, int]) -> int:
+    """An integer within ``limits`` (inclusive); ``TypeError`` for bools, floats and other types."""
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, np.integer)):
+        raise TypeError(f"{name} must be a whole number (int), got {_kind(value)} {show(value)}")
+    lo, hi = limits
+    if not lo <= value <= hi:
+        raise ValueError(f"{name} must be a whole number from {lo} to {hi}, got {show(value)}")
+    return int(value)
+
+
+def band(name: str, lo_hz: object, hi_hz: object) -> tuple[float, float]:
+    """A validated frequency band ``lo < hi`` in Hz, both edges accepted frequencies."""
+    lo = frequency_scalar(f"{name} lower edge", lo_hz)
+    hi = frequency_scalar(f"{name} upper edge", hi_hz)
     if lo >= hi:
         raise ValueError(f"{name} band must have lower edge < upper edge, got ({lo!r}, {hi!r}) Hz")
     return lo, hi
+
+
+def vehicle(name: str, value: object, hint: str = "") -> Any:
+    """``value`` if it is a :class:`~railride.vehicle.Vehicle`, else ``TypeError`` naming ``name``."""
+    from railride.vehicle import Vehicle  # late: vehicle.py itself uses these checks
+
+    if not isinstance(value, Vehicle):
+        extra = f"; {hint}" if hint else " (railride.PAPER_VEHICLE, or one made with Vehicle(...) or .replace(...))"
+        raise TypeError(f"{name} must be a Vehicle, got {_kind(value)} {show(value, 40)}{extra}")
+    return value
+
+
+def finite_result(what: str, values: ArrayLike, cause: str) -> None:
+    """``ValueError`` if any entry of the result ``values`` is NaN or infinite: a result is never non-finite.
+
+    ``what`` names the result, ``cause`` says which inputs produced it (so the message can name them).
+    """
+    arr = np.asarray(values)
+    if arr.dtype == object:
+        arr = arr.astype(complex)
+    if not np.all(np.isfinite(arr)):
+        bad = arr[~np.isfinite(arr)].flat[0]
+        raise ValueError(short(f"{what} is not finite ({bad}) for {cause}: the inputs are outside what the "
+                               "model can compute", MESSAGE_LIMIT))

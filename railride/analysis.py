@@ -163,7 +163,7 @@ def match_filtering_velocities(speeds_kmh: ArrayLike, families: Sequence[FilterF
         If ``families`` is empty or holds no velocity, an entry is not a
         ``FilterFamily``, or a speed is not finite and > 0.
     """
-    sp = positive_array("speeds_kmh", speeds_kmh, "km/h").ravel()
+    sp = positive_array("speeds_kmh", speeds_kmh, "km/h", allow_empty=True).ravel()
     fams = list(families)
     if not fams:
         raise ValueError("families must hold at least one FilterFamily")

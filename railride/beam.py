@@ -15,7 +15,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from scipy.optimize import brentq
 
-from railride._checks import positive_scalar
+from railride._checks import frequency_scalar, real_array, whole_number
 
 __all__ = [
     "Beam",
@@ -51,6 +51,33 @@ def first_free_free_root() -> float:
     return float(brentq(lambda x: np.cos(x) - 1.0 / np.cosh(x), 1.5 * np.pi, 2.0 * np.pi, xtol=1e-14))
 
 
+_BEAM_ATTRIBUTES = ("carbody_length", "mass_per_length", "bending_stiffness")
+
+MODAL_MASS_POINTS_RANGE = (3, 1_000_001)
+"""Accepted ``n_points`` of :func:`modal_mass`: Simpson's rule needs at least three nodes."""
+
+
+def _beam(vehicle: object) -> Beam:
+    """``vehicle`` if it reads as a beam (a ``Vehicle`` does), else ``TypeError`` naming the argument."""
+    if not all(hasattr(vehicle, a) for a in _BEAM_ATTRIBUTES):
+        raise TypeError(
+            f"vehicle must be a Vehicle (or an object with {', '.join(_BEAM_ATTRIBUTES)}), "
+            f"got {type(vehicle).__name__}"
+        )
+    return vehicle  # type: ignore[return-value]
+
+
+def _positions(vehicle: Beam, x: object) -> NDArray[np.float64]:
+    """Positions along the carbody [m]: real, finite and within ``[0, L_c]`` (``TypeError`` / ``ValueError``)."""
+    xa = real_array("x", x, "m")
+    length = vehicle.carbody_length
+    tol = 1e-9 * length
+    if not np.all(np.isfinite(xa)) or np.any(xa < -tol) or np.any(xa > length + tol):
+        bad = xa[~np.isfinite(xa) | (xa < -tol) | (xa > length + tol)].flat[0]
+        raise ValueError(f"x must lie on the carbody, 0 <= x <= L_c = {length:g} m, got {float(bad)!r} m")
+    return xa
+
+
 def _beta(vehicle: Beam) -> float:
     return first_free_free_root() / vehicle.carbody_length
 
@@ -66,7 +93,8 @@ def mode_shape(vehicle: Beam, x: ArrayLike) -> NDArray[np.float64]:
     Normalised as printed in the paper: ``X_c(0) = X_c(L) ≈ -2.04``, so that
     ``(1/L) ∫ X_c² dx ≈ 1.036`` (see :func:`modal_mass`).
     """
-    x = np.asarray(x, dtype=float)
+    vehicle = _beam(vehicle)
+    x = _positions(vehicle, x)
     beta = _beta(vehicle)
     r = _shape_ratio(beta * vehicle.carbody_length)
     bx = beta * x
@@ -75,7 +103,8 @@ def mode_shape(vehicle: Beam, x: ArrayLike) -> NDArray[np.float64]:
 
 def mode_slope(vehicle: Beam, x: ArrayLike) -> NDArray[np.float64]:
     """Slope ``dX_c/dx`` of the bending mode (analytic derivative of eq. 8) [1/m]."""
-    x = np.asarray(x, dtype=float)
+    vehicle = _beam(vehicle)
+    x = _positions(vehicle, x)
     beta = _beta(vehicle)
     r = _shape_ratio(beta * vehicle.carbody_length)
     bx = beta * x
@@ -83,15 +112,32 @@ def mode_slope(vehicle: Beam, x: ArrayLike) -> NDArray[np.float64]:
 
 
 def modal_mass(vehicle: Beam, n_points: int = 2001) -> float:
-    """Modal mass ``m_mc = rho_c ∫_0^L X_c(x)² dx`` [kg] (Simpson's rule on ``n_points``)."""
+    """Modal mass ``m_mc = rho_c ∫_0^L X_c(x)² dx`` [kg] (Simpson's rule on ``n_points``).
+
+    Raises
+    ------
+    TypeError
+        If ``vehicle`` is not a beam or ``n_points`` is not an int.
+    ValueError
+        If ``n_points`` is outside :data:`MODAL_MASS_POINTS_RANGE` (fewer than 3 nodes cannot integrate).
+
+    Examples
+    --------
+    >>> from railride import PAPER_VEHICLE
+    >>> round(modal_mass(PAPER_VEHICLE) / PAPER_VEHICLE.carbody_mass, 4)
+    1.0359
+    """
     from scipy.integrate import simpson
 
+    vehicle = _beam(vehicle)
+    n_points = whole_number("n_points", n_points, MODAL_MASS_POINTS_RANGE)
     x = np.linspace(0.0, vehicle.carbody_length, n_points)
     return float(vehicle.mass_per_length * simpson(mode_shape(vehicle, x) ** 2, x=x))
 
 
 def bending_frequency(vehicle: Beam) -> float:
     """Free–free first bending frequency ``f_c = (βL)² / (2π L²) · sqrt(EI / rho_c)`` [Hz] (eq. 9)."""
+    vehicle = _beam(vehicle)
     bl = first_free_free_root()
     omega = bl**2 / vehicle.carbody_length**2 * np.sqrt(vehicle.bending_stiffness / vehicle.mass_per_length)
     return float(omega / (2 * np.pi))
@@ -99,7 +145,8 @@ def bending_frequency(vehicle: Beam) -> float:
 
 def bending_stiffness_for(vehicle: Beam, f_hz: float) -> float:
     """Bending stiffness ``EI`` [N m²] that puts the free–free bending mode at ``f_hz`` (eq. 9 inverted)."""
-    f = positive_scalar("bending frequency f_hz", f_hz, "Hz")
+    vehicle = _beam(vehicle)
+    f = frequency_scalar("bending frequency f_hz", f_hz)
     bl = first_free_free_root()
     omega = 2 * np.pi * f
     return float(vehicle.mass_per_length * (omega * vehicle.carbody_length**2 / bl**2) ** 2)

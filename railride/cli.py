@@ -1,17 +1,24 @@
 """Command line: ``python -m railride {comfort,modes,filtering} …``.
 
-A user mistake (bad number, unknown track, bad vehicle file) prints one line,
-``railride: error: …``, and exits with status 2; no traceback.
+A user mistake (bad number, unknown track, bad vehicle file: any ``ValueError``
+or ``TypeError`` of the library) prints one line, ``railride: error: …``, and
+exits with status 2; no traceback. ``--json`` output is always valid JSON
+(:func:`_dumps` refuses NaN and infinity). Output to a closed pipe
+(``… | head``) ends quietly with status 141 (128 + SIGPIPE, as a C tool would).
+An unexpected internal failure prints one line ``railride: internal error: …``
+and exits with status 1.
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import os
 import sys
 from collections.abc import Sequence
 from typing import NoReturn
 
+from railride._checks import MESSAGE_LIMIT, short
 from railride.comfort import DEFAULT_BANDS_HZ, comfort_category, comfort_index
 from railride.geometric import filtering_velocities
 from railride.modal import modes
@@ -21,9 +28,33 @@ from railride.vehicle import PAPER_VEHICLE, Vehicle, vehicle_from_file
 __all__ = ["main"]
 
 
+EXIT_USAGE = 2
+"""Exit status of a refused input (argparse's convention)."""
+EXIT_PIPE = 141
+"""Exit status when the reader of stdout went away (128 + SIGPIPE)."""
+
+
+def _one_line(message: str) -> str:
+    return short(" ".join(str(message).split()), MESSAGE_LIMIT)
+
+
 class _Parser(argparse.ArgumentParser):
     def error(self, message: str) -> NoReturn:
-        self.exit(2, f"railride: error: {message}\n")
+        self.exit(EXIT_USAGE, f"railride: error: {_one_line(message)}\n")
+
+
+def _dumps(data: object) -> str:
+    """JSON text of ``data``; ``ValueError`` rather than NaN or Infinity, which are not JSON."""
+    return json.dumps(data, indent=2, allow_nan=False)
+
+
+def _refuse_constant(name: str) -> NoReturn:
+    raise ValueError(f"the result holds {name}, which is not a number JSON can carry")
+
+
+def _checked_json(text: str) -> str:
+    """``text`` re-serialised strictly: valid JSON with no NaN/Infinity, whatever the subcommand produced."""
+    return _dumps(json.loads(text, parse_constant=_refuse_constant))
 
 
 def _vehicle(path: str | None) -> Vehicle:
@@ -111,14 +142,28 @@ def _parser() -> _Parser:
     return parser
 
 
+def _write(text: str) -> None:
+    sys.stdout.write(text + "\n")
+    sys.stdout.flush()
+
+
 def main(argv: Sequence[str] | None = None) -> int:
-    """Run the command line; returns the exit status."""
+    """Run the command line; returns the exit status (0, or see the module docstring)."""
     parser = _parser()
-    args = parser.parse_args(argv)
     try:
-        print(args.run(args))
-    except ValueError as exc:
+        args = parser.parse_args(argv)
+        text = args.run(args)
+        _write(_checked_json(text) if getattr(args, "json", False) else text)
+    except BrokenPipeError:
+        # the reader closed the pipe: nothing more to say; point stdout at devnull so the flush at exit is quiet
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+        return EXIT_PIPE
+    except (ValueError, TypeError) as exc:
         parser.error(str(exc))
+    except Exception as exc:  # a bug, not a user mistake: still one line, never a traceback
+        sys.stderr.write(f"railride: internal error: {_one_line(f'{type(exc).__name__}: {exc}')}\n")
+        return 1
     return 0
 
 

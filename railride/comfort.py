@@ -15,9 +15,20 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from scipy.stats import norm
 
+from railride import _checks
 from railride._checks import band, positive_scalar
 from railride.model import system_matrices
-from railride.response import POINTS, PointTransfer, acceleration_psd, band_weights, point_transfer
+from railride.response import (
+    DEFAULT_STEP_HZ,
+    POINTS,
+    PointTransfer,
+    _resonances,
+    band_integrals,
+    check_damped,
+    point_transfer,
+    resolving_grid,
+)
+from railride.track import track_coefficient
 from railride.vehicle import Vehicle
 from railride.weighting import EN12299_WB, WeightingConstants, weighting_gain
 
@@ -35,35 +46,76 @@ __all__ = [
 DEFAULT_BANDS_HZ = {"C": (0.5, 10.0), "B1": (0.5, 20.0), "B2": (0.5, 20.0)}
 """Integration bands of eqs. (26)–(27): 0.5–10 Hz at the centre, 0.5–20 Hz above the bogies."""
 
-MAX_DF_HZ = 0.1
+MAX_DF_HZ = _checks.STEP_RANGE_HZ[1]
 """Coarsest frequency spacing accepted for N_MVZ [Hz]: coarser grids miss the resonance peaks and the
 filtering notches (on a 0.5 Hz grid the index is off by several per cent)."""
 
 
 def _checked_bands(bands_hz: object) -> dict[str, tuple[float, float]]:
     if not isinstance(bands_hz, dict) or set(bands_hz) != set(POINTS):
-        got = sorted(bands_hz) if isinstance(bands_hz, dict) else bands_hz
-        raise ValueError(f"bands_hz must give a band for each of {POINTS}, got {got!r}")
+        got = sorted(map(str, bands_hz)) if isinstance(bands_hz, dict) else bands_hz
+        raise ValueError(f"bands_hz must give a band for each of {POINTS}, got {_checks.show(got)}")
     out = {}
-    for name, edges in bands_hz.items():
+    for name in POINTS:
+        edges = bands_hz[name]
         if not isinstance(edges, (tuple, list)) or len(edges) != 2:
-            raise ValueError(f"band of {name} must be a pair (lower, upper) in Hz, got {edges!r}")
+            raise ValueError(f"band of {name} must be a pair (lower, upper) in Hz, got {_checks.show(edges)}")
         out[name] = band(name, *edges)
     return out
 
 
-def comfort_grid(
-    bands_hz: dict[str, tuple[float, float]] = DEFAULT_BANDS_HZ, df_hz: float = 0.04
-) -> NDArray[np.float64]:
-    """Frequency grid [Hz] spanning all bands, with every band edge a node and spacing at most ``df_hz``."""
+def _step(df_hz: object) -> float:
     step = positive_scalar("df_hz", df_hz, "Hz")
     if step > MAX_DF_HZ:
         raise ValueError(f"df_hz must be at most {MAX_DF_HZ} Hz to resolve the response, got {step!r}")
+    if step < _checks.STEP_RANGE_HZ[0]:
+        raise ValueError(f"df_hz must be at least {_checks.STEP_RANGE_HZ[0]:g} Hz (a grid of millions of nodes), "
+                         f"got {step!r}")
+    return step
+
+
+def comfort_grid(
+    bands_hz: dict[str, tuple[float, float]] = DEFAULT_BANDS_HZ,
+    df_hz: float = DEFAULT_STEP_HZ,
+    *,
+    vehicle: Vehicle | None = None,
+    speed_kmh: ArrayLike | None = None,
+) -> NDArray[np.float64]:
+    """Frequency grid [Hz] spanning all bands, with every band edge a node and spacing at most ``df_hz``.
+
+    Without a vehicle: evenly spaced between band edges. With ``vehicle``, the
+    grid is refined where its modes ask for it (:func:`~railride.response.resolving_grid`:
+    at least 4 steps across every half-power width); with ``speed_kmh`` as well,
+    it also has at least 4 steps per ripple period of the wheelset delays at
+    the lowest speed. This is the grid :func:`comfort_index` solves a vehicle on.
+
+    Raises
+    ------
+    ValueError
+        For a malformed band, a spacing outside 1e-5–0.1 Hz, a speed out of
+        range, or a vehicle with an undamped mode.
+    TypeError
+        If ``vehicle`` is not a Vehicle, or ``speed_kmh`` is given without one.
+
+    Examples
+    --------
+    >>> f = comfort_grid()
+    >>> float(f[0]), float(f[-1]), len(f)
+    (0.5, 20.0, 489)
+    """
+    step = _step(df_hz)
     edges = sorted({e for lo, hi in _checked_bands(bands_hz).values() for e in (lo, hi)})
-    pieces = []
-    for lo, hi in zip(edges[:-1], edges[1:], strict=True):
-        pieces.append(np.linspace(lo, hi, int(np.ceil((hi - lo) / step - 1e-9)) + 1))
-    return np.unique(np.concatenate(pieces))
+    if vehicle is None:
+        if speed_kmh is not None:
+            raise TypeError("comfort_grid: speed_kmh needs the vehicle (its wheelbases set the delay ripple)")
+        return resolving_grid(edges, step)
+    vehicle = _checks.vehicle("vehicle", vehicle)
+    resonances = _resonances(vehicle)
+    check_damped(resonances)
+    delay = None
+    if speed_kmh is not None:
+        delay = float(_checks.speed_ms(speed_kmh).min()) / (2 * (vehicle.a_c + vehicle.a_b))
+    return resolving_grid(edges, step, resonances, delay)
 
 
 @dataclass(frozen=True)
@@ -87,7 +139,7 @@ def comfort_index(
     track: str = "low",
     *,
     bands_hz: dict[str, tuple[float, float]] = DEFAULT_BANDS_HZ,
-    df_hz: float = 0.04,
+    df_hz: float = DEFAULT_STEP_HZ,
     weighting: WeightingConstants = EN12299_WB,
 ) -> ComfortIndex:
     """Partial ride comfort index ``N_MVZ`` at C, B1, B2 (eqs. 26–27).
@@ -95,41 +147,74 @@ def comfort_index(
     ``N_MVZ = 6 Phi⁻¹(0.95) sqrt((1/pi) ∫ G_k(omega) |H_ab(omega)|² d omega)``
     over each point's band (trapezoid rule on the grid).
 
+    Accuracy is checked before integrating: every mode of the vehicle must be
+    damped above :data:`~railride._checks.MIN_DAMPING_RATIO`, and the grid
+    must resolve every resonance in the bands (at least 4 steps across its
+    half-power width ``2 zeta f_n``) and the ripple of the wheelset delays at
+    the lowest speed (at least 4 steps per period). A vehicle is solved on a
+    grid built to satisfy both (:func:`comfort_grid`); a transfer whose grid
+    does not is refused with the reason.
+
     Parameters
     ----------
     model : Vehicle or PointTransfer
-        A vehicle (its transfer is solved on :func:`comfort_grid`), or a
-        transfer already solved, reused across calls for cheap sweeps.
+        A vehicle (its transfer is solved on ``comfort_grid(bands_hz, df_hz,
+        vehicle=model, speed_kmh=speed_kmh)``), or a transfer already solved,
+        reused across calls for cheap sweeps.
     speed_kmh : float or array
-        Running speed(s) [km/h], > 0.
+        Running speed(s) [km/h] within :data:`~railride._checks.SPEED_RANGE_KMH` (1–600 km/h).
     track : {"low", "high"}
         Track quality (eq. 2).
     bands_hz : dict
         Band per point [Hz]; defaults to 0.5–10 Hz at C, 0.5–20 Hz at B1/B2.
     df_hz : float
-        Grid spacing when ``model`` is a vehicle.
+        Coarsest grid spacing when ``model`` is a vehicle (refined where needed).
     weighting : WeightingConstants
         Constants of ``W_ab``.
+
+    Returns
+    -------
+    ComfortIndex
+        Finite values, floats for one speed, arrays for an array of speeds.
+
+    Raises
+    ------
+    TypeError
+        For a model that is neither a Vehicle nor a PointTransfer, speeds of the
+        wrong type (bool, str, complex, None), or a weighting that is not a
+        ``WeightingConstants``.
+    ValueError
+        For a speed out of range, an unknown track, a malformed band, an
+        undamped mode ("mode 'carbody bounce' is undamped …"), or a transfer
+        whose grid does not resolve the response.
+
+    Examples
+    --------
+    >>> from railride import PAPER_VEHICLE
+    >>> round(comfort_index(PAPER_VEHICLE, 250.0, "low").C, 2)
+    1.92
     """
     bands_hz = _checked_bands(bands_hz)
     if not isinstance(weighting, WeightingConstants):
-        raise ValueError(f"weighting must be a WeightingConstants, got {type(weighting).__name__}")
+        raise TypeError(f"weighting must be a WeightingConstants, got {type(weighting).__name__}")
+    speeds = _checks.speed_kmh(speed_kmh)
+    track_coefficient(track)  # an unknown track is refused before any solve
     if isinstance(model, Vehicle):
         if not np.any(system_matrices(model).C):
             raise ValueError("the vehicle has no damping at all: its resonant response, and N_MVZ, are unbounded")
-        model = point_transfer(model, comfort_grid(bands_hz, df_hz))
+        model = point_transfer(model, comfort_grid(bands_hz, df_hz, vehicle=model, speed_kmh=speeds))
     elif not isinstance(model, PointTransfer):
-        raise ValueError(f"model must be a Vehicle or a PointTransfer, got {type(model).__name__}")
+        raise TypeError(f"model must be a Vehicle or a PointTransfer, got {type(model).__name__}")
     f = model.f_hz
     if np.diff(f).max(initial=0.0) > MAX_DF_HZ + 1e-12:
         raise ValueError(f"the transfer's frequency grid is coarser than {MAX_DF_HZ} Hz; solve it on comfort_grid()")
-    weights = np.stack([band_weights(f, *bands_hz[k]) for k in POINTS])  # (3, n_f)
-    weights *= weighting_gain(f, "ab", weighting) ** 2
-    psd = acceleration_psd(model, speed_kmh, track)  # (..., 3, n_f)
-    n_mv = 6 * norm.ppf(0.95) * np.sqrt(np.einsum("...kf,kf->...k", psd, weights) / np.pi)
-    speed = np.asarray(speed_kmh, dtype=float)
+    remedy = ("solve the transfer on railride.comfort_grid(vehicle=vehicle, speed_kmh=speeds), or pass the "
+              "vehicle itself")
+    mean_square = band_integrals(model, speeds, track, [bands_hz[k] for k in POINTS],
+                                 weighting_gain(f, "ab", weighting) ** 2, "the comfort index", remedy)
+    n_mv = 6 * norm.ppf(0.95) * np.sqrt(mean_square)
     values = {k: (float(n_mv[..., i]) if n_mv.ndim == 1 else n_mv[..., i]) for i, k in enumerate(POINTS)}
-    return ComfortIndex(speed_kmh=float(speed) if speed.ndim == 0 else speed, track=track, **values)
+    return ComfortIndex(speed_kmh=float(speeds) if speeds.ndim == 0 else speeds, track=track, **values)
 
 
 COMFORT_SCALE = (
@@ -143,8 +228,14 @@ COMFORT_SCALE = (
 
 
 def comfort_category(n_mv: float) -> str:
-    """Comfort class of Table 2 for an index value (``ValueError`` if negative or not finite)."""
-    value = float(n_mv)
+    """Comfort class of Table 2 for an index value (``ValueError`` if negative or not finite).
+
+    Examples
+    --------
+    >>> comfort_category(1.92)
+    'comfortable'
+    """
+    value = _checks.scalar("comfort index n_mv", n_mv, "")
     if not np.isfinite(value) or value < 0:
         raise ValueError(f"comfort index must be finite and >= 0, got {n_mv!r}")
     return next(label for bound, label in COMFORT_SCALE if value < bound)

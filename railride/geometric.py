@@ -21,13 +21,14 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from railride._checks import KMH, positive_scalar
+from railride import _checks
+from railride._checks import KMH
 from railride.vehicle import Vehicle
 
 __all__ = ["N_MAX_LIMIT", "FilterFamily", "filtering_velocities"]
 
-N_MAX_LIMIT = 10_000
-"""Largest ``n_max`` accepted (the paper uses 15)."""
+N_MAX_LIMIT = _checks.N_MAX_RANGE[1]
+"""Largest ``n_max`` accepted (the paper uses 15); see :data:`railride._checks.N_MAX_RANGE`."""
 
 
 @dataclass(frozen=True)
@@ -64,10 +65,28 @@ def filtering_velocities(vehicle: Vehicle, f_hz: float, n_max: int = 15) -> tupl
         Excitation frequency [Hz], > 0.
     n_max : int
         Largest ``n``; eqs. (28), (30) use ``n = 0 … n_max``, eqs. (29), (31) ``n = 1 … n_max``.
+
+    Returns
+    -------
+    tuple of FilterFamily
+        Eqs. (28)–(31), every velocity finite and > 0 [km/h].
+
+    Raises
+    ------
+    TypeError
+        If ``vehicle`` is not a Vehicle, ``f_hz`` not one real number or ``n_max`` not an int.
+    ValueError
+        If ``f_hz`` is outside :data:`~railride._checks.FREQUENCY_RANGE_HZ` or ``n_max`` outside 1–10 000.
+
+    Examples
+    --------
+    >>> from railride import PAPER_VEHICLE
+    >>> round(float(filtering_velocities(PAPER_VEHICLE, 8.0)[2].speed_kmh[1]), 1)
+    364.8
     """
-    f = positive_scalar("f_hz", f_hz, "Hz")
-    if isinstance(n_max, bool) or not isinstance(n_max, (int, np.integer)) or not 1 <= n_max <= N_MAX_LIMIT:
-        raise ValueError(f"n_max must be a whole number from 1 to {N_MAX_LIMIT}, got {n_max!r}")
+    vehicle = _checks.vehicle("vehicle", vehicle)
+    f = _checks.frequency_scalar("f_hz", f_hz)
+    n_max = _checks.whole_number("n_max", n_max, _checks.N_MAX_RANGE)
     out = []
     for eq, wheelbase, motions, kind in _FAMILIES:
         a = vehicle.a_b if wheelbase == "bogie" else vehicle.a_c
@@ -77,7 +96,6 @@ def filtering_velocities(vehicle: Vehicle, f_hz: float, n_max: int = 15) -> tupl
         else:
             n = np.arange(1, n_max + 1)
             v = 2 * a * f / n
-        if not np.all(np.isfinite(v)):
-            raise ValueError(f"f_hz = {f!r} Hz is too large: the filtering velocities overflow")
+        _checks.finite_result(f"the filtering velocities of eq. ({eq})", v, f"f_hz = {f!r} Hz")
         out.append(FilterFamily(eq, wheelbase, motions, f, n, v / KMH))
     return tuple(out)

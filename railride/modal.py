@@ -9,6 +9,7 @@ from numpy.typing import NDArray
 from scipy.linalg import eig
 from scipy.optimize import linear_sum_assignment
 
+from railride import _checks
 from railride.model import system_matrices
 from railride.vehicle import Vehicle
 
@@ -83,12 +84,35 @@ def modes(vehicle: Vehicle) -> tuple[Mode, ...]:
     per bogie motion (an optimal assignment); of the two bogie modes of a kind,
     the one whose front and rear bogies move more nearly together is "in phase",
     the other "anti-phase", so the seven names are always distinct.
+
+    Raises
+    ------
+    TypeError
+        If ``vehicle`` is not a :class:`~railride.vehicle.Vehicle` (a name such as ``"paper"`` is not one).
+    ValueError
+        If the eigenvalues spread over more than :data:`railride._checks.MAX_EIGENVALUE_SPREAD` (the slow modes
+        would lose their digits), or a frequency or damping ratio comes out non-finite.
+
+    Examples
+    --------
+    >>> from railride import PAPER_VEHICLE
+    >>> [(m.name, round(m.frequency_hz, 2)) for m in modes(PAPER_VEHICLE)][:2]
+    [('carbody bounce', 1.17), ('carbody pitch', 1.53)]
     """
+    vehicle = _checks.vehicle("vehicle", vehicle, "pass railride.PAPER_VEHICLE or a Vehicle, not a name")
     s = system_matrices(vehicle)
     n = 7
     minv = np.linalg.inv(s.M)
     a = np.block([[np.zeros((n, n)), np.eye(n)], [-minv @ s.K, -minv @ s.C]])
     lam, vec = eig(a)
+    size = np.abs(lam)
+    if not np.all(np.isfinite(lam)) or size.min() <= 0 or size.max() / size.min() > _checks.MAX_EIGENVALUE_SPREAD:
+        spread = size.max() / size.min() if size.min() > 0 else np.inf
+        raise ValueError(
+            f"the vehicle's eigenvalues spread over a ratio of {spread:.1e} (limit "
+            f"{_checks.MAX_EIGENVALUE_SPREAD:.0e}): its stiffness, damping and mass values are too far apart for "
+            "the modal analysis to keep its digits"
+        )
     found = _pairs(lam, vec)
     energy = np.array([np.diag(s.M) * np.abs(shape) ** 2 for _, _, shape in found])
     share = np.zeros((len(found), len(_KINDS)))
@@ -114,9 +138,19 @@ def modes(vehicle: Vehicle) -> tuple[Mode, ...]:
         members.sort(key=lambda m: m[0], reverse=True)
         for (_, wn, zeta, shape), label in zip(members, ("in phase", "anti-phase"), strict=True):
             result.append(Mode(f"{kind}, {label}", float(wn / (2 * np.pi)), float(zeta), shape))
+    for m in result:
+        _checks.finite_result(f"the frequency and damping ratio of mode {m.name!r}",
+                              [m.frequency_hz, m.damping_ratio], "this vehicle")
     return tuple(sorted(result, key=lambda m: m.frequency_hz))
 
 
 def natural_frequencies(vehicle: Vehicle) -> dict[str, float]:
-    """Mode name → natural frequency [Hz], e.g. ``{"carbody bounce": 1.17, …}``."""
+    """Mode name → natural frequency [Hz], e.g. ``{"carbody bounce": 1.17, …}`` (checks as :func:`modes`).
+
+    Examples
+    --------
+    >>> from railride import PAPER_VEHICLE
+    >>> round(natural_frequencies(PAPER_VEHICLE)["carbody bending"], 2)
+    8.09
+    """
     return {m.name: m.frequency_hz for m in modes(vehicle)}

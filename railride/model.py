@@ -39,6 +39,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
+from railride import _checks
 from railride.beam import bending_frequency, modal_mass, mode_shape, mode_slope
 from railride.vehicle import Vehicle
 
@@ -82,8 +83,20 @@ def system_matrices(vehicle: Vehicle) -> SystemMatrices:
     -------
     SystemMatrices
         ``K`` and ``C`` symmetric; ``K`` positive definite.
+
+    Raises
+    ------
+    TypeError
+        If ``vehicle`` is not a :class:`~railride.vehicle.Vehicle`.
+
+    Examples
+    --------
+    >>> from railride import PAPER_VEHICLE
+    >>> s = system_matrices(PAPER_VEHICLE)
+    >>> s.M.shape, s.P.shape, bool((s.K == s.K.T).all())
+    ((7, 7), (7, 4), True)
     """
-    v = vehicle
+    v = _checks.vehicle("vehicle", vehicle)
     m_mc, k_mc, c_mc = _bending_constants(v)
     l_pos = v.support_positions
     x_at = mode_shape(v, l_pos)
@@ -127,6 +140,7 @@ def point_output_vectors(vehicle: Vehicle) -> NDArray[np.float64]:
 
     ``w_c(x) = z_c + (x − L_c/2) theta_c + X_c(x) T_c`` at ``x = L_c/2, l_1, l_2``.
     """
+    vehicle = _checks.vehicle("vehicle", vehicle)
     x = np.array([vehicle.carbody_length / 2, *vehicle.support_positions])
     out = np.zeros((3, 7))
     out[:, 0] = 1.0

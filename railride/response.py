@@ -15,19 +15,47 @@ any number of speeds at the cost of a few multiplications.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from railride._checks import band, positive_array, speed_ms
+from railride import _checks
+from railride._checks import band, frequency_grid, speed_kmh as checked_speed_kmh, speed_ms
 from railride.model import point_output_vectors, system_matrices
 from railride.track import temporal_psd, track_coefficient
 from railride.vehicle import Vehicle, wheelset_offsets
 
-__all__ = ["POINTS", "PointTransfer", "point_transfer", "acceleration_psd", "rms_acceleration"]
+__all__ = [
+    "POINTS",
+    "DEFAULT_BAND_HZ",
+    "TAIL_GRADING",
+    "PointTransfer",
+    "point_transfer",
+    "acceleration_psd",
+    "rms_acceleration",
+    "resolving_grid",
+    "DEFAULT_STEP_HZ",
+]
 
 POINTS = ("C", "B1", "B2")
 """The carbody reference points: centre, above bogie 1 (front), above bogie 2 (rear)."""
+
+DEFAULT_BAND_HZ = (0.5, 20.0)
+"""Band of :func:`rms_acceleration` for a vehicle when none is given: the widest band of eqs. (26)–(27)."""
+
+TAIL_GRADING = 8
+"""Away from a resonance the automatic grid (:func:`resolving_grid`) steps at most ``d / 8``, ``d`` the distance
+to the resonance frequency, so the tails of the peak are followed as closely as its top."""
+
+POSTERIORI_TOLERANCE = 3e-3
+"""For a transfer built by hand (no modal data to check the grid against), the band integrals on the grid and on
+every other node must agree within 0.3 %: the trapezoid error of the full grid is then below about 0.1 %."""
+
+DEFAULT_STEP_HZ = 0.04
+"""Default (coarsest) spacing of an integration grid [Hz]: halving it changes N_MVZ of Table 1 by at most 0.01 %."""
+
+_CHUNK = 2**20  # speeds x frequencies evaluated at once: bounds the memory of a sweep (~50 MB)
 
 
 @dataclass(frozen=True)
@@ -37,18 +65,41 @@ class PointTransfer:
     Attributes
     ----------
     f_hz : ndarray, shape (n_f,)
-        Frequencies [Hz].
+        Frequencies [Hz], strictly ascending.
     h : ndarray of complex, shape (3, 4, n_f)
         Displacement of point C, B1, B2 per unit displacement of wheelset 1–4.
     a_c, a_b : float
         Half wheelbases of the carbody and the bogie [m]; wheelset ``j`` sits
         at ``d_j = ±a_c ± a_b`` ahead of the carbody centre (eq. 1).
+    resonances : tuple of (name, frequency_hz, damping_ratio), or None
+        The vehicle's modes, filled in by :func:`point_transfer`; the integrals
+        (:func:`rms_acceleration`, :func:`~railride.comfort.comfort_index`) use
+        them to check that every mode is damped and the grid resolves it. A
+        transfer built by hand has ``None``, and the integrals check their
+        accuracy a posteriori instead (:data:`POSTERIORI_TOLERANCE`).
     """
 
     f_hz: NDArray[np.float64]
     h: NDArray[np.complex128]
     a_c: float
     a_b: float
+    resonances: tuple[tuple[str, float, float], ...] | None = None
+
+    def __post_init__(self) -> None:
+        f = frequency_grid("PointTransfer.f_hz", self.f_hz)
+        h = np.asarray(self.h)
+        if h.dtype.kind not in "iufc" or h.shape != (3, 4, f.size):
+            raise ValueError(f"PointTransfer.h must be numbers of shape (3, 4, {f.size}), got shape {h.shape}")
+        _checks.finite_result("PointTransfer.h", h, "this transfer")
+        for name in ("a_c", "a_b"):
+            value = _checks.scalar(f"PointTransfer.{name}", getattr(self, name), "m")
+            if not np.isfinite(value) or value == 0:
+                raise ValueError(f"PointTransfer.{name} must be finite and non-zero, got {value!r}")
+            object.__setattr__(self, name, value)
+        if abs(self.a_b) >= abs(self.a_c) or self.a_b * self.a_c < 0:
+            raise ValueError(f"PointTransfer needs |a_b| < |a_c| with the same sign, got {self.a_b!r}, {self.a_c!r}")
+        object.__setattr__(self, "f_hz", f)
+        object.__setattr__(self, "h", h.astype(complex))
 
     @property
     def omega(self) -> NDArray[np.float64]:
@@ -60,12 +111,17 @@ class PointTransfer:
         """``d_j`` for wheelsets 1–4 [m]: ``a_c + a_b, a_c − a_b, −a_c + a_b, −a_c − a_b``."""
         return np.array(wheelset_offsets(self.a_c, self.a_b))
 
+    @property
+    def delay_period_hz(self) -> float:
+        """Period [Hz per (m/s)] of the ripple of the longest wheelset delay: ``V / (2 (|a_c| + |a_b|))`` at 1 m/s."""
+        return 1.0 / (2 * (abs(self.a_c) + abs(self.a_b)))
+
     def reversed(self) -> PointTransfer:
         """The same vehicle running the other way: every wheelset delay changes sign.
 
         By the mirror symmetry of the vehicle this swaps the responses at B1 and B2.
         """
-        return PointTransfer(self.f_hz, self.h, -self.a_c, -self.a_b)
+        return PointTransfer(self.f_hz, self.h, -self.a_c, -self.a_b, self.resonances)
 
     def frf(self, speed_kmh: ArrayLike) -> NDArray[np.complex128]:
         """Displacement response of C, B1, B2 to the track level, ``H_k(omega, V)``.
@@ -83,27 +139,91 @@ class PointTransfer:
         h1, h2, h3, h4 = (self.h[:, j] for j in range(4))
         return a * (h1 * b + h2 * b.conj()) + a.conj() * (h3 * b + h4 * b.conj())
 
-
     def acceleration_frf(self, speed_kmh: ArrayLike) -> NDArray[np.complex128]:
         """Acceleration response of C, B1, B2 per unit track level, ``−omega² H_k(omega, V)`` [1/s²]."""
         return -(self.omega**2) * self.frf(speed_kmh)
 
 
+def _resonances(vehicle: Vehicle) -> tuple[tuple[str, float, float], ...]:
+    from railride.modal import modes  # late: modal -> model -> vehicle, no cycle at import
+
+    return tuple((m.name, m.frequency_hz, m.damping_ratio) for m in modes(vehicle))
+
+
 def point_transfer(vehicle: Vehicle, f_hz: ArrayLike) -> PointTransfer:
     """Solve the speed-independent transfer of eq. (17) on the grid ``f_hz``.
 
-    One batched complex solve of the 7×7 dynamic stiffness per frequency.
+    One batched complex solve of the 7×7 dynamic stiffness per frequency,
+    after checking that it is well conditioned: the mass-normalised dynamic
+    stiffness ``M^-1/2 (K − omega² M + i omega C) M^-1/2`` must have a
+    (Frobenius-norm) condition number below
+    :data:`~railride._checks.MAX_CONDITION_NUMBER` at every node.
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+    f_hz : array_like, shape (n_f,)
+        Strictly ascending frequencies [Hz] within
+        :data:`~railride._checks.FREQUENCY_RANGE_HZ`.
+
+    Returns
+    -------
+    PointTransfer
+        With the vehicle's modes in ``resonances``.
+
+    Raises
+    ------
+    TypeError
+        If ``vehicle`` is not a Vehicle or ``f_hz`` not real numbers.
+    ValueError
+        If the grid is empty, not ascending or out of range, or the solve is
+        ill-conditioned at some node (e.g. exactly at an undamped resonance).
+
+    Examples
+    --------
+    >>> from railride import PAPER_VEHICLE
+    >>> point_transfer(PAPER_VEHICLE, [1.0, 8.0]).h.shape
+    (3, 4, 2)
     """
-    f = np.atleast_1d(positive_array("f_hz", f_hz, "Hz"))
-    if f.ndim != 1:
-        raise ValueError(f"f_hz must be one-dimensional, got shape {f.shape}")
+    vehicle = _checks.vehicle("vehicle", vehicle)
+    f = frequency_grid("f_hz", f_hz)
+    resonances = _resonances(vehicle)
     s = system_matrices(vehicle)
     w = 2 * np.pi * f[:, None, None]
-    dyn = s.K - w**2 * s.M + 1j * w * s.C  # (n_f, 7, 7)
+    d = 1 / np.sqrt(np.diag(s.M))  # mass normalisation: every entry in 1/s^2
+    dyn = d[:, None] * (s.K - w**2 * s.M + 1j * w * s.C) * d  # (n_f, 7, 7)
+    with np.errstate(all="ignore"):
+        try:
+            inv = np.linalg.inv(dyn)
+        except np.linalg.LinAlgError:
+            inv = np.full_like(dyn, np.inf)
+        kappa = np.linalg.norm(dyn, axis=(1, 2)) * np.linalg.norm(inv, axis=(1, 2))
+    bad = ~np.isfinite(kappa) | (kappa > _checks.MAX_CONDITION_NUMBER)
+    if np.any(bad):
+        i = int(np.argmax(np.where(np.isfinite(kappa), kappa, np.inf)))
+        near = min(resonances, key=lambda r: abs(r[1] - f[i]))
+        why = (f"mode {near[0]!r} ({near[1]:.4g} Hz) is undamped there" if near[2] < _checks.MIN_DAMPING_RATIO
+               else "the stiffness, damping and mass values are too far apart")
+        raise ValueError(
+            f"the dynamic stiffness is ill-conditioned at {f[i]:.6g} Hz (condition number {kappa[i]:.1e} > "
+            f"{_checks.MAX_CONDITION_NUMBER:.0e}): the solve would lose the digits the response needs; {why}"
+        )
     rhs = s.R + 1j * w * s.P  # (n_f, 7, 4)
-    q = np.linalg.solve(dyn, rhs)  # (n_f, 7, 4)
+    q = d[:, None] * (inv @ (d[:, None] * rhs))  # (n_f, 7, 4)
     h = np.einsum("kd,fdj->kjf", point_output_vectors(vehicle), q)
-    return PointTransfer(f_hz=f, h=h, a_c=vehicle.a_c, a_b=vehicle.a_b)
+    _checks.finite_result("the transfer", h, "this vehicle and grid")
+    return PointTransfer(f_hz=f, h=h, a_c=vehicle.a_c, a_b=vehicle.a_b, resonances=resonances)
+
+
+def _transfer(model: object, what: str) -> PointTransfer:
+    if isinstance(model, Vehicle):
+        raise TypeError(
+            f"{what} needs a PointTransfer, not a Vehicle: its result is sampled on the transfer's grid, so pass "
+            "railride.point_transfer(vehicle, f_hz) (e.g. f_hz = railride.comfort_grid(vehicle=vehicle))"
+        )
+    if not isinstance(model, PointTransfer):
+        raise TypeError(f"{what} needs a PointTransfer (from railride.point_transfer), got {type(model).__name__}")
+    return model
 
 
 def acceleration_psd(transfer: PointTransfer, speed_kmh: ArrayLike, track: str = "low") -> NDArray[np.float64]:
@@ -111,11 +231,28 @@ def acceleration_psd(transfer: PointTransfer, speed_kmh: ArrayLike, track: str =
 
     Units (m/s²)² per rad/s in the paper's convention, ``sigma² = (1/pi) ∫_0^∞ G d omega``
     (see :mod:`railride.track`), on the transfer's grid. Shape ``speed.shape + (3, n_f)``.
+
+    Raises
+    ------
+    TypeError
+        If ``transfer`` is not a PointTransfer: a Vehicle is refused with a
+        message saying what to pass, since the PSD is only meaningful with its grid.
+    ValueError
+        For a speed outside :data:`~railride._checks.SPEED_RANGE_KMH` or an unknown track.
+
+    Examples
+    --------
+    >>> from railride import PAPER_VEHICLE
+    >>> acceleration_psd(point_transfer(PAPER_VEHICLE, [1.0, 8.0]), [100.0, 200.0]).shape
+    (2, 3, 2)
     """
+    transfer = _transfer(transfer, "acceleration_psd")
     a = track_coefficient(track)
     omega = transfer.omega
     g = temporal_psd(omega, speed_ms(speed_kmh), a)  # (..., n_f)
-    return g[..., None, :] * omega**4 * np.abs(transfer.frf(speed_kmh)) ** 2
+    psd = g[..., None, :] * omega**4 * np.abs(transfer.frf(speed_kmh)) ** 2
+    _checks.finite_result("the acceleration PSD", psd, f"speed_kmh = {_checks.show(speed_kmh)}")
+    return psd
 
 
 def band_weights(f_hz: NDArray[np.float64], lo_hz: float, hi_hz: float) -> NDArray[np.float64]:
@@ -143,17 +280,216 @@ def band_weights(f_hz: NDArray[np.float64], lo_hz: float, hi_hz: float) -> NDArr
     return w
 
 
-def rms_acceleration(
+def _every_other_node_weights(f: NDArray[np.float64], lo: float, hi: float) -> NDArray[np.float64]:
+    """Trapezoid weights on every other node of the band (both edges kept), scattered back onto ``f``."""
+    tol = 1e-9
+    idx = np.flatnonzero((f >= lo - tol) & (f <= hi + tol))
+    keep = np.unique(np.concatenate([idx[::2], idx[-1:]]))
+    w = np.zeros_like(f)
+    w[keep] = band_weights(f[keep], lo, hi)
+    return w
+
+
+def resolving_grid(
+    edges_hz: ArrayLike,
+    df_hz: float,
+    resonances: tuple[tuple[str, float, float], ...] = (),
+    delay_period_hz: float | None = None,
+) -> NDArray[np.float64]:
+    """A frequency grid with every edge a node, fine enough for every resonance and for the wheelset delays.
+
+    Between consecutive ``edges_hz`` the nodes are evenly spaced at most
+    ``min(df_hz, delay_period_hz / STEPS_PER_DELAY_PERIOD)`` apart (the grid of
+    old when no refinement is needed, node for node). Each interval is then
+    split evenly where a resonance ``(name, f_n, zeta)`` asks for finer steps:
+    at most ``2 zeta f_n / STEPS_PER_HALF_POWER_WIDTH`` across its half-power
+    width and at most ``d / TAIL_GRADING`` at a distance ``d`` from ``f_n``.
+
+    Examples
+    --------
+    >>> f = resolving_grid([0.5, 2.0], 0.1, resonances=(("sharp", 1.0, 0.001),))
+    >>> bool(f[0] == 0.5 and f[-1] == 2.0), bool(np.diff(f).min() <= 2 * 0.001 * 1.0 / 4)
+    (True, True)
+    """
+    edges = np.unique(np.asarray(edges_hz, dtype=float))
+    step = df_hz
+    if delay_period_hz is not None:
+        step = min(step, delay_period_hz / _checks.STEPS_PER_DELAY_PERIOD)
+    pieces = [np.linspace(lo, hi, int(np.ceil((hi - lo) / step - 1e-9)) + 1) for lo, hi in zip(edges[:-1], edges[1:],
+                                                                                                 strict=True)]
+    base = np.unique(np.concatenate(pieces))
+    sharp = [(fn, z * fn) for _, fn, z in resonances if z < 1]
+    if not sharp:
+        return base
+    lo, hi = base[:-1], base[1:]
+    need = np.full(lo.shape, np.inf)
+    for fn, gamma in sharp:
+        dmin = np.where((lo <= fn) & (fn <= hi), 0.0, np.minimum(np.abs(lo - fn), np.abs(hi - fn)))
+        need = np.minimum(need, np.maximum(2 * gamma / _checks.STEPS_PER_HALF_POWER_WIDTH, dmin / TAIL_GRADING))
+    parts = np.maximum(np.ceil((hi - lo) / need - 1e-9), 1).astype(int)
+    if np.all(parts == 1):
+        return base
+    out = [base[:1]]
+    for a, b, n in zip(lo, hi, parts, strict=True):
+        out.append(np.linspace(a, b, n + 1)[1:] if n > 1 else np.array([b]))
+    return np.concatenate(out)
+
+
+def check_damped(resonances: tuple[tuple[str, float, float], ...] | None) -> None:
+    """``ValueError`` unless every mode is damped above :data:`~railride._checks.MIN_DAMPING_RATIO`."""
+    for name, fn, zeta in resonances or ():
+        if zeta < _checks.MIN_DAMPING_RATIO:
+            raise ValueError(
+                f"mode {name!r} ({fn:.4g} Hz) is undamped (damping ratio {zeta:.2g}, below the floor "
+                f"{_checks.MIN_DAMPING_RATIO:g}): the comfort index is unbounded at its resonance"
+            )
+
+
+def check_resolved(transfer: PointTransfer, speed_kmh: NDArray[np.float64], bands: list[tuple[float, float]],
+                   remedy: str) -> None:
+    """Refuse (``ValueError``) to integrate ``transfer`` over ``bands`` at ``speed_kmh`` unless the grid is fine enough.
+
+    With the transfer's modes: every mode damped (:func:`check_damped`); every
+    resonance whose half-power width ``[f_n - zeta f_n, f_n + zeta f_n]`` meets
+    a band spans at least :data:`~railride._checks.STEPS_PER_HALF_POWER_WIDTH`
+    steps. Always: at the lowest speed every band has at least
+    :data:`~railride._checks.STEPS_PER_DELAY_PERIOD` steps per delay period.
+    ``remedy`` says what to do instead.
+    """
+    check_damped(transfer.resonances)
+    f = transfer.f_hz
+    steps = np.diff(f)
+    v_min = float(np.min(speed_kmh)) * _checks.KMH
+    period = v_min * transfer.delay_period_hz
+    for lo, hi in bands:
+        inside = (f[:-1] >= lo - 1e-9) & (f[1:] <= hi + 1e-9)
+        widest = float(steps[inside].max(initial=0.0))
+        if widest > period / _checks.STEPS_PER_DELAY_PERIOD * (1 + 1e-9):
+            raise ValueError(
+                f"the grid step {widest:.3g} Hz is too coarse for {v_min / _checks.KMH:.4g} km/h: the wheelset "
+                f"delays make the response ripple with a period of {period:.3g} Hz, which needs at least "
+                f"{_checks.STEPS_PER_DELAY_PERIOD} steps; {remedy}"
+            )
+        for name, fn, zeta in transfer.resonances or ():
+            gamma = zeta * fn
+            if zeta >= 1 or fn + gamma < lo or fn - gamma > hi:
+                continue
+            near = inside & (f[1:] > fn - gamma) & (f[:-1] < fn + gamma)
+            widest = float(steps[near].max(initial=0.0))
+            if widest > 2 * gamma / _checks.STEPS_PER_HALF_POWER_WIDTH * (1 + 1e-9):
+                raise ValueError(
+                    f"the grid does not resolve mode {name!r} ({fn:.4g} Hz, damping ratio {zeta:.2g}): its "
+                    f"half-power width {2 * gamma:.3g} Hz spans {2 * gamma / widest:.2g} grid steps, fewer than "
+                    f"{_checks.STEPS_PER_HALF_POWER_WIDTH}; {remedy}"
+                )
+
+
+def band_integrals(
     transfer: PointTransfer,
+    speed_kmh: ArrayLike,
+    track: str,
+    bands: list[tuple[float, float]],
+    gain2: NDArray[np.float64] | None,
+    what: str,
+    remedy: str,
+) -> NDArray[np.float64]:
+    """``(1/pi) ∫ G_k(omega) |W(omega)|² d omega`` over the band of each point k (trapezoid rule).
+
+    ``gain2`` is the squared weighting on the grid (``None``: unweighted).
+    Checks the grid first (:func:`check_resolved`), evaluates the speeds in
+    chunks (bounded memory), refuses a non-finite result, and for a transfer
+    without modal data compares with the integral on every other node
+    (:data:`POSTERIORI_TOLERANCE`). Shape ``speed.shape + (3,)``.
+    """
+    speeds = checked_speed_kmh(speed_kmh)
+    a = track_coefficient(track)
+    check_resolved(transfer, speeds, bands, remedy)
+    f = transfer.f_hz
+    gain = np.ones_like(f) if gain2 is None else gain2
+    weights = np.stack([band_weights(f, lo, hi) for lo, hi in bands]) * gain
+    posteriori = transfer.resonances is None
+    if posteriori:
+        coarse = np.stack([_every_other_node_weights(f, lo, hi) for lo, hi in bands]) * gain
+    flat = speeds.reshape(-1)
+    chunk = max(1, _CHUNK // f.size)
+    out = np.empty((flat.size, 3))
+    half = np.empty((flat.size, 3))
+    omega = transfer.omega
+    for start in range(0, flat.size, chunk):
+        part = flat[start : start + chunk]
+        g = temporal_psd(omega, part * _checks.KMH, a)
+        psd = g[:, None, :] * omega**4 * np.abs(transfer.frf(part)) ** 2  # (chunk, 3, n_f)
+        out[start : start + chunk] = np.einsum("skf,kf->sk", psd, weights) / np.pi
+        if posteriori:
+            half[start : start + chunk] = np.einsum("skf,kf->sk", psd, coarse) / np.pi
+    _checks.finite_result(what, out, f"speed_kmh = {_checks.show(speed_kmh)}")
+    if posteriori:
+        with np.errstate(all="ignore"):
+            change = np.abs(np.sqrt(half / out) - 1)
+        change = np.where(out > 0, change, 0.0)
+        if not np.all(change <= POSTERIORI_TOLERANCE):
+            k = int(np.argmax(np.nanmax(change, axis=0)))
+            raise ValueError(
+                f"the transfer's grid does not resolve the response at {POINTS[k]}: on every other node the result "
+                f"changes by {100 * np.nanmax(change):.2g} % (> {100 * POSTERIORI_TOLERANCE:g} %); {remedy}"
+            )
+    return out.reshape(speeds.shape + (3,))
+
+
+def rms_acceleration(
+    model: Vehicle | PointTransfer,
     speed_kmh: ArrayLike,
     track: str = "low",
     band_hz: tuple[float, float] | None = None,
 ) -> NDArray[np.float64]:
     """RMS vertical acceleration at C, B1, B2, ``sqrt((1/pi) ∫ G_k d omega)`` (eqs. 24–25) [m/s²].
 
-    Integrates over ``band_hz`` (default: the whole grid). Shape ``speed.shape + (3,)``.
+    Parameters
+    ----------
+    model : Vehicle or PointTransfer
+        A vehicle (solved on :func:`resolving_grid` over the band, fine enough
+        for its modes and the speeds) or a transfer already solved.
+    speed_kmh : float or array
+        Running speed(s) [km/h] within :data:`~railride._checks.SPEED_RANGE_KMH`.
+    track : {"low", "high"}
+    band_hz : (lower, upper), optional
+        Integration band [Hz]; default the transfer's whole grid, or
+        :data:`DEFAULT_BAND_HZ` for a vehicle. Both edges must be grid nodes.
+
+    Returns
+    -------
+    ndarray, shape ``speed.shape + (3,)``
+
+    Raises
+    ------
+    TypeError
+        For a model that is neither a Vehicle nor a PointTransfer, or a speed of the wrong type.
+    ValueError
+        For a speed or band out of range, an undamped mode, or a grid that does not resolve the response.
+
+    Examples
+    --------
+    >>> from railride import PAPER_VEHICLE
+    >>> rms_acceleration(PAPER_VEHICLE, 250.0).shape
+    (3,)
     """
-    f = transfer.f_hz
-    lo, hi = band_hz if band_hz is not None else (f[0], f[-1])
-    w = band_weights(f, lo, hi)
-    return np.sqrt(acceleration_psd(transfer, speed_kmh, track) @ w / np.pi)
+    if isinstance(model, Vehicle):
+        lo, hi = band("band_hz", *(DEFAULT_BAND_HZ if band_hz is None else _pair(band_hz)))
+        speeds = checked_speed_kmh(speed_kmh)
+        resonances = _resonances(model)
+        check_damped(resonances)
+        delay = float(speeds.min()) * _checks.KMH / (2 * (model.a_c + model.a_b))
+        model = point_transfer(model, resolving_grid([lo, hi], DEFAULT_STEP_HZ, resonances, delay))
+    else:
+        model = _transfer(model, "rms_acceleration")
+        f = model.f_hz
+        lo, hi = (f[0], f[-1]) if band_hz is None else band("band_hz", *_pair(band_hz))
+    remedy = "pass the vehicle itself, or solve the transfer on a finer grid"
+    return np.sqrt(band_integrals(model, speed_kmh, track, [(lo, hi)] * 3, None, "the mean square acceleration",
+                                  remedy))
+
+
+def _pair(edges: Any) -> tuple[Any, Any]:
+    if not isinstance(edges, (tuple, list)) or len(edges) != 2:
+        raise TypeError(f"band_hz must be a pair (lower, upper) in Hz, got {_checks.show(edges)}")
+    return edges[0], edges[1]

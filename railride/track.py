@@ -14,7 +14,8 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from railride._checks import positive_array, speed_ms
+from railride import _checks
+from railride._checks import frequency, speed_ms
 
 __all__ = ["OMEGA_C", "OMEGA_R", "TRACK_QUALITY", "track_coefficient", "spatial_psd", "track_psd", "temporal_psd"]
 
@@ -28,17 +29,21 @@ TRACK_QUALITY = {"high": 4.032e-7, "low": 1.080e-6}
 
 def track_coefficient(track: str) -> float:
     """Coefficient ``A`` [m rad] for a track quality name ("high" or "low")."""
+    known = ", ".join(repr(k) for k in TRACK_QUALITY)
+    if not isinstance(track, str):
+        raise TypeError(f"track must be a string, one of {known}, got {type(track).__name__} {_checks.show(track)}")
     try:
         return TRACK_QUALITY[track]
-    except (KeyError, TypeError):
-        known = ", ".join(repr(k) for k in TRACK_QUALITY)
-        raise ValueError(f"unknown track quality {track!r}; expected one of {known}") from None
+    except KeyError:
+        raise ValueError(f"unknown track quality {_checks.show(track)}; expected one of {known}") from None
 
 
 def spatial_psd(wavenumber: ArrayLike, track: str = "low") -> NDArray[np.float64]:
     """Track PSD ``S(Omega)`` of eq. (2) [m² / (rad/m)] at wavenumbers ``Omega`` [rad/m]."""
     a = track_coefficient(track)
-    om = np.asarray(wavenumber, dtype=float)
+    om = _checks.real_array("wavenumber", wavenumber, "rad/m")
+    if not np.all(np.isfinite(om)) or np.any(om < 0):
+        raise ValueError(f"wavenumber must be finite and >= 0 rad/m, got {_checks.show(wavenumber)}")
     return a * OMEGA_C**2 / ((om**2 + OMEGA_R**2) * (om**2 + OMEGA_C**2))
 
 
@@ -54,5 +59,5 @@ def track_psd(f_hz: ArrayLike, speed_kmh: ArrayLike, track: str = "low") -> NDAr
     Returns an array of shape ``speed.shape + f.shape``.
     """
     a = track_coefficient(track)
-    f = positive_array("f_hz", f_hz, "Hz")
+    f = frequency("f_hz", f_hz)
     return temporal_psd(2 * np.pi * f, speed_ms(speed_kmh), a)

@@ -42,26 +42,102 @@ import dataclasses
 import json
 import math
 import numbers
+import os
+import stat
 import tomllib
 from collections.abc import Mapping
 from dataclasses import dataclass, fields
 from pathlib import Path
 from typing import Any
 
-from railride.beam import bending_stiffness_for
+from railride._checks import MESSAGE_LIMIT, short, show
+from railride.beam import bending_frequency, bending_stiffness_for
 
-__all__ = ["Vehicle", "PAPER_VEHICLE", "load_overrides", "vehicle_from_file"]
+__all__ = [
+    "BENDING_FREQUENCY_RANGE_HZ",
+    "MAX_FILE_BYTES",
+    "PAPER_VEHICLE",
+    "PARAMETER_RANGES",
+    "Vehicle",
+    "load_overrides",
+    "parameter_ranges_columns",
+    "vehicle_from_file",
+]
 
-# Fields that may be zero (dampers, distances of the suspension plane).
-_NON_NEGATIVE = {
-    "bending_damping_ratio",
-    "h_carbody",
-    "h_bogie",
-    "secondary_vertical_damping",
-    "secondary_longitudinal_damping",
-    "secondary_longitudinal_stiffness",
-    "primary_vertical_damping",
+PARAMETER_RANGES: dict[str, tuple[float, float, str, str]] = {
+    # field: (lowest accepted, highest accepted, SI unit, reason and source)
+    "carbody_mass": (5e3, 2e5, "kg",
+                     "empty tram module ~10 t to loaded double-deck coach ~90 t, a factor 2 beyond (Table 1: 34 t)"),
+    "carbody_length": (5.0, 50.0, "m", "tram modules from ~6 m to coaches of 26–28 m, generous (Table 1: 26 m)"),
+    "carbody_inertia": (1e3, 2e8, "kg m^2",
+                        "m_c r^2 with radius of gyration r from 0.1 to 0.5 L_c over the mass and length ranges"),
+    "bending_stiffness": (1e7, 1e12, "N m^2",
+                          "about 2.5 decades either side of Table 1 (3.02e9); f_c is checked as well"),
+    "bending_damping_ratio": (0.0, 0.2, "-",
+                              "measured carbody structural damping is 1–3 %, damped floors reach ~8 %; 0.2 generous"),
+    "bogie_mass": (5e2, 2e4, "kg", "light tram bogie ~1.5 t to motor bogie ~15 t (Table 1: 3.2 t)"),
+    "bogie_inertia": (1e2, 5e4, "kg m^2", "about 1.5 decades either side of Table 1 (2.05e3 kg m^2)"),
+    "carbody_wheelbase": (2.0, 45.0, "m",
+                          "bogie-centre distance of short tram modules to long coaches (Table 1: 19 m)"),
+    "bogie_wheelbase": (1.0, 4.5, "m", "passenger bogies 1.8–3 m, generous (Table 1: 2.56 m)"),
+    "h_carbody": (0.0, 3.0, "m", "a lever arm within the carbody height (below the ~4.3 m loading gauge)"),
+    "h_bogie": (0.0, 1.0, "m", "a lever arm within the bogie frame, below a wheel diameter"),
+    "secondary_vertical_stiffness": (1e4, 1e8, "N/m",
+                                     "per bogie; two decades either side of Table 1 (1.2e6), > 0 to carry the body"),
+    "secondary_vertical_damping": (0.0, 5e6, "N s/m", "per bogie; up to ~150 times Table 1 (34.3e3)"),
+    "secondary_longitudinal_stiffness": (0.0, 1e8, "N/m", "per bogie; up to 25 times Table 1 (4e6); 0: no link"),
+    "secondary_longitudinal_damping": (0.0, 5e6, "N s/m", "per bogie; up to 100 times Table 1 (50e3)"),
+    "primary_vertical_stiffness": (1e5, 1e9, "N/m",
+                                   "per wheelset; ~1.3 decades below to 2.7 above Table 1 (2.2e6)"),
+    "primary_vertical_damping": (0.0, 5e6, "N s/m", "per wheelset; up to ~200 times Table 1 (26.1e3)"),
 }
+"""Physical range of every :class:`Vehicle` field: ``(lo, hi, unit, reason)``, both bounds accepted.
+
+Rail passenger vehicles, generous but finite: each bound is a factor of two or
+more beyond the vehicles it is meant to cover, so that a student varying Table 1
+is never refused while a typo (a stiffness of 1e24, a carbody of 1e200 m) always
+is. Beyond the single fields, :class:`Vehicle` checks the geometry (wheelsets on
+the carbody, bogies apart), the carbody radius of gyration and the first
+bending frequency :data:`BENDING_FREQUENCY_RANGE_HZ`; see :data:`RELATIONS`.
+"""
+
+BENDING_FREQUENCY_RANGE_HZ = (1.0, 200.0)
+"""Accepted first free–free bending frequency (eq. 9) [Hz]: below 1 Hz the carbody would bend below its own
+suspension modes (not a carbody any more); above 200 Hz, ten times the top of the comfort band, it is rigid."""
+
+RADIUS_OF_GYRATION_RANGE = (0.1, 0.5)
+"""Accepted carbody radius of gyration ``sqrt(J_c / m_c)`` as a fraction of ``L_c``: 0.5 is the upper limit
+of any body whose mass lies within its length (all of it at the two ends), a uniform bar has 0.289 (Table 1:
+0.292); 0.1 would put nearly all the mass at the centre."""
+
+RELATIONS = (
+    ("wheelsets on the carbody", "a_c + a_b < L_c / 2 (2 a_c + 2 a_b < L_c): every wheelset under the carbody"),
+    ("bogies apart", "a_b < a_c (2 a_b < 2 a_c): the two bogies do not overlap"),
+    ("radius of gyration", "0.1 L_c <= sqrt(J_c / m_c) <= 0.5 L_c"),
+    ("bending frequency", "1 Hz <= f_c <= 200 Hz (eq. 9)"),
+)
+"""The checks :class:`Vehicle` makes between fields, after each field is within :data:`PARAMETER_RANGES`."""
+
+MAX_FILE_BYTES = 1_000_000
+"""Largest vehicle file read (1 MB): a file of 17 overrides is a few hundred bytes."""
+
+
+def parameter_ranges_columns() -> dict[str, list[str]]:
+    """:data:`PARAMETER_RANGES` as table columns (field, Table 1 value, lowest, highest, unit, reason) for the book.
+
+    Examples
+    --------
+    >>> cols = parameter_ranges_columns()
+    >>> cols["field"][0], cols["lowest"][0], cols["highest"][0], cols["unit"][0]
+    ('carbody_mass', '5e+03', '2e+05', 'kg')
+    """
+    paper = PAPER_VEHICLE.as_dict()
+    cols: dict[str, list[str]] = {k: [] for k in ("field", "Table 1", "lowest", "highest", "unit", "reason")}
+    for name, (lo, hi, unit, reason) in PARAMETER_RANGES.items():
+        for key, value in zip(cols, (name, f"{paper[name]:.4g}", f"{lo:.0e}" if lo else "0", f"{hi:.0e}", unit,
+                                     reason), strict=True):
+            cols[key].append(value)
+    return cols
 
 
 def wheelset_offsets(a_c: float, a_b: float) -> tuple[float, float, float, float]:
@@ -69,14 +145,46 @@ def wheelset_offsets(a_c: float, a_b: float) -> tuple[float, float, float, float
     return (a_c + a_b, a_c - a_b, -a_c + a_b, -a_c - a_b)
 
 
+def _field_value(name: str, value: object) -> float:
+    """One field as a float within its range, or ``TypeError`` / ``ValueError`` naming it, the value and the range."""
+    lo, hi, unit, reason = PARAMETER_RANGES[name]
+    if isinstance(value, bool) or not isinstance(value, numbers.Real):
+        raise TypeError(f"{name} must be a real number in {unit}, got {type(value).__name__} {show(value)}")
+    try:
+        x = float(value)
+    except OverflowError:
+        raise ValueError(f"{name} = {show(value, 30)} is too large: accepted range {lo:g}–{hi:g} {unit}") from None
+    if not math.isfinite(x):
+        raise ValueError(f"{name} must be finite, got {show(value)}")
+    if lo == 0 and x < 0:
+        raise ValueError(f"{name} must be >= 0, got {x!r} (accepted range 0–{hi:g} {unit})")
+    if lo > 0 and x <= 0:
+        raise ValueError(f"{name} must be > 0, got {x!r} (accepted range {lo:g}–{hi:g} {unit})")
+    if x < lo:
+        raise ValueError(f"{name} = {x:.6g} {unit} is below the smallest accepted value, {lo:g} {unit} ({reason})")
+    if x > hi:
+        raise ValueError(f"{name} = {x:.6g} {unit} is above the largest accepted value, {hi:g} {unit} ({reason})")
+    return x
+
+
 @dataclass(frozen=True)
 class Vehicle:
     """Parameters of the rigid–flexible vertical vehicle model (paper Table 1).
 
     Every value is in SI units; see the module docstring for the symbols.
-    Construction validates every field and raises ``ValueError`` naming the
-    field and the rule it breaks. Derive variants with :meth:`replace` or
-    :meth:`with_bending_frequency`.
+    Construction validates every field and raises ``TypeError`` (not a real
+    number) or ``ValueError`` (outside :data:`PARAMETER_RANGES`, or breaking
+    one of :data:`RELATIONS`) naming the field, the value and the rule.
+    Derive variants with :meth:`replace` or :meth:`with_bending_frequency`.
+
+    Examples
+    --------
+    >>> PAPER_VEHICLE.replace(carbody_mass=40e3).carbody_mass
+    40000.0
+    >>> PAPER_VEHICLE.replace(carbody_length=1e200)
+    Traceback (most recent call last):
+    ...
+    ValueError: carbody_length = 1e+200 m is above the largest accepted value, 50 m (tram modules from ~6 m to coaches of 26–28 m, generous (Table 1: 26 m))
     """
 
     carbody_mass: float
@@ -99,35 +207,36 @@ class Vehicle:
 
     def __post_init__(self) -> None:
         for f in fields(self):
-            value = getattr(self, f.name)
-            if isinstance(value, bool) or not isinstance(value, numbers.Real):
-                raise ValueError(f"{f.name} must be a real number, got {value!r}")
-            if not math.isfinite(value):
-                raise ValueError(f"{f.name} must be finite, got {value!r}")
-            if f.name in _NON_NEGATIVE:
-                if value < 0:
-                    raise ValueError(f"{f.name} must be >= 0, got {value!r}")
-            elif value <= 0:
-                raise ValueError(f"{f.name} must be > 0, got {value!r}")
-            object.__setattr__(self, f.name, float(value))
-        if self.bending_damping_ratio >= 1:
-            raise ValueError(
-                "bending_damping_ratio must be < 1 (an underdamped bending mode), "
-                f"got {self.bending_damping_ratio!r}"
-            )
-        if self.carbody_wheelbase >= self.carbody_length:
-            raise ValueError(
-                "carbody_wheelbase (2 a_c) must be shorter than carbody_length (L_c): "
-                f"{self.carbody_wheelbase!r} >= {self.carbody_length!r}"
-            )
+            object.__setattr__(self, f.name, _field_value(f.name, getattr(self, f.name)))
         if self.bogie_wheelbase >= self.carbody_wheelbase:
             raise ValueError(
                 "bogie_wheelbase (2 a_b) must be shorter than carbody_wheelbase (2 a_c), "
-                "or the two bogies overlap: "
-                f"{self.bogie_wheelbase!r} >= {self.carbody_wheelbase!r}"
+                f"or the two bogies overlap: {self.bogie_wheelbase!r} m >= {self.carbody_wheelbase!r} m"
+            )
+        if self.carbody_wheelbase + self.bogie_wheelbase >= self.carbody_length:
+            raise ValueError(
+                "carbody_wheelbase + bogie_wheelbase (2 a_c + 2 a_b = "
+                f"{self.carbody_wheelbase + self.bogie_wheelbase:.6g} m) must be shorter than carbody_length "
+                f"(L_c = {self.carbody_length:.6g} m): the outer wheelsets would lie beyond the carbody ends"
+            )
+        r = math.sqrt(self.carbody_inertia / self.carbody_mass) / self.carbody_length
+        lo, hi = RADIUS_OF_GYRATION_RANGE
+        if not lo <= r <= hi:
+            raise ValueError(
+                f"carbody_inertia = {self.carbody_inertia:.6g} kg m^2 gives a radius of gyration "
+                f"sqrt(J_c / m_c) = {r:.3g} L_c, outside {lo:g}–{hi:g} L_c (0.5: all the mass at the two ends; "
+                "a uniform bar: 0.289)"
+            )
+        f_c = bending_frequency(self)
+        lo, hi = BENDING_FREQUENCY_RANGE_HZ
+        if not lo <= f_c <= hi:
+            raise ValueError(
+                f"bending_stiffness = {self.bending_stiffness:.6g} N m^2 puts the first bending frequency (eq. 9) at "
+                f"{f_c:.4g} Hz, outside the accepted {lo:g}–{hi:g} Hz (a carbody bends above its suspension "
+                "modes; above 200 Hz it is rigid for this model)"
             )
 
-    # -- derived geometry -------------------------------------------------
+# -- derived geometry -------------------------------------------------
     @property
     def a_c(self) -> float:
         """Half the carbody wheelbase, a_c [m]."""
@@ -156,10 +265,14 @@ class Vehicle:
 
     # -- variants ----------------------------------------------------------
     def replace(self, **changes: float) -> Vehicle:
-        """Return a copy with some fields changed (validated like the original)."""
+        """Return a copy with some fields changed (validated like the original).
+
+        Unknown names are refused (``ValueError``), listed compactly: at most
+        four, then "and N more".
+        """
         unknown = sorted(set(changes) - {f.name for f in fields(self)})
         if unknown:
-            raise ValueError(f"unknown vehicle parameter(s): {', '.join(unknown)}")
+            raise ValueError(f"unknown vehicle parameter(s): {_name_list(unknown)}")
         return dataclasses.replace(self, **changes)
 
     def with_bending_frequency(self, f_hz: float) -> Vehicle:
@@ -193,34 +306,106 @@ PAPER_VEHICLE = Vehicle(
 """The vehicle of the paper's Table 1 (bending damping ratio chosen here, see module doc)."""
 
 
+def _name_list(names: list[str], limit: int = 4) -> str:
+    """``'a', 'b', 'c', 'd' and 7 more``: at most ``limit`` names, each cut to 40 characters."""
+    shown = ", ".join(short(n, 40) for n in names[:limit])
+    return shown if len(names) <= limit else f"{shown} and {len(names) - limit} more"
+
+
+def _read_limited(path: Path) -> bytes:
+    """The bytes of a regular file of at most :data:`MAX_FILE_BYTES`, checked before reading (``ValueError``)."""
+    where = short(str(path), 100)
+    try:
+        info = path.stat()
+    except (OSError, ValueError) as exc:
+        raise ValueError(f"cannot read vehicle file {where}: {getattr(exc, 'strerror', None) or exc}") from None
+    if not stat.S_ISREG(info.st_mode):
+        kind = "a directory" if stat.S_ISDIR(info.st_mode) else "not a regular file (a device, FIFO or socket)"
+        raise ValueError(f"vehicle file {where} is {kind}")
+    if info.st_size > MAX_FILE_BYTES:
+        raise ValueError(f"vehicle file {where} is {info.st_size} bytes, larger than the {MAX_FILE_BYTES} byte limit")
+    try:
+        # O_NONBLOCK: if the path was swapped for a FIFO after the check, opening it must not hang
+        fd = os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0))
+    except OSError as exc:
+        raise ValueError(f"cannot read vehicle file {where}: {exc.strerror}") from None
+    with os.fdopen(fd, "rb") as fh:
+        if not stat.S_ISREG(os.fstat(fh.fileno()).st_mode):
+            raise ValueError(f"vehicle file {where} is not a regular file")
+        data = fh.read(MAX_FILE_BYTES + 1)
+    if len(data) > MAX_FILE_BYTES:
+        raise ValueError(f"vehicle file {where} is larger than the {MAX_FILE_BYTES} byte limit")
+    return data
+
+
 def load_overrides(path: str | Path) -> dict[str, Any]:
     """Read a JSON or TOML file of parameter overrides into a dict.
 
-    Raises ``ValueError`` for a missing file, an unreadable one, an unknown
-    extension or a document that is not a table of name/value pairs.
+    The file must be a regular file (not a directory, device or FIFO) of at
+    most :data:`MAX_FILE_BYTES`, checked before it is read; UTF-8 text; valid
+    JSON or TOML, holding one table of names and values.
+
+    Raises
+    ------
+    ValueError
+        Naming the file and the problem (missing, too large, not a regular
+        file, not UTF-8, not valid, nested too deeply, a number too long, not a
+        table); no message is longer than 300 characters.
+    TypeError
+        If ``path`` is not a string or a path.
     """
+    if not isinstance(path, (str, os.PathLike)):
+        raise TypeError(f"vehicle file must be a path (str or Path), got {type(path).__name__}")
     path = Path(path)
-    if path.suffix.lower() not in (".json", ".toml"):
-        raise ValueError(f"vehicle file {path} must end in .json or .toml")
+    where = short(str(path), 100)
+    suffix = path.suffix.lower()
+    if suffix not in (".json", ".toml"):
+        raise ValueError(f"vehicle file {where} must end in .json or .toml")
+    raw = _read_limited(path)
     try:
-        text = path.read_text(encoding="utf-8")
-    except OSError as exc:
-        raise ValueError(f"cannot read vehicle file {path}: {exc.strerror}") from None
-    except UnicodeDecodeError:
-        raise ValueError(f"vehicle file {path} is not UTF-8 text") from None
+        text = raw.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        raise ValueError(f"vehicle file {where} is not UTF-8 text (byte {exc.start})") from None
     try:
-        data = json.loads(text) if path.suffix.lower() == ".json" else tomllib.loads(text)
-    except (json.JSONDecodeError, tomllib.TOMLDecodeError) as exc:
-        raise ValueError(f"vehicle file {path} is not valid {path.suffix[1:].upper()}: {exc}") from None
+        data = json.loads(text) if suffix == ".json" else tomllib.loads(text)
+    except RecursionError:
+        raise ValueError(f"vehicle file {where} is nested too deeply to be a table of parameters") from None
+    except (ValueError, tomllib.TOMLDecodeError) as exc:  # JSONDecodeError, TOMLDecodeError, too many digits
+        raise ValueError(short(f"vehicle file {where} is not valid {suffix[1:].upper()}: {exc}", MESSAGE_LIMIT)) \
+            from None
     if not isinstance(data, dict):
-        raise ValueError(f"vehicle file {path} must hold a table of parameter names and values")
+        raise ValueError(f"vehicle file {where} must hold a table of parameter names and values")
     return data
 
 
 def vehicle_from_file(path: str | Path, base: Vehicle = PAPER_VEHICLE) -> Vehicle:
-    """``base`` with the overrides of a JSON/TOML file applied (see :func:`load_overrides`)."""
+    """``base`` with the overrides of a JSON/TOML file applied (see :func:`load_overrides`).
+
+    Every error is a ``ValueError`` that names the file, and the key where
+    there is one: unknown keys (listed compactly), values that are not real
+    numbers, values outside :data:`PARAMETER_RANGES`, impossible geometry.
+
+    Examples
+    --------
+    >>> import tempfile, pathlib
+    >>> with tempfile.TemporaryDirectory() as d:
+    ...     p = pathlib.Path(d) / "v.toml"
+    ...     _ = p.write_text("bogie_mass = 3000.0")
+    ...     vehicle_from_file(p).bogie_mass
+    3000.0
+    """
     overrides: Mapping[str, Any] = load_overrides(path)
+    where = short(str(path), 100)
+    known = {f.name for f in fields(Vehicle)}
+    unknown = sorted(k for k in overrides if k not in known)
+    if unknown:
+        raise ValueError(f"vehicle file {where}: unknown vehicle parameter(s): {_name_list(unknown)}")
+    for key, value in overrides.items():
+        try:
+            _field_value(key, value)
+        except (ValueError, TypeError) as exc:
+            raise ValueError(short(f"vehicle file {where}: key {key!r}: {exc}", MESSAGE_LIMIT)) from None
     try:
         return base.replace(**overrides)
     except (ValueError, TypeError) as exc:
-        raise ValueError(f"vehicle file {path}: {exc}") from None
+        raise ValueError(short(f"vehicle file {where}: {exc}", MESSAGE_LIMIT)) from None

@@ -19,7 +19,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from scipy import signal
 
-from railride._checks import positive_array
+from railride._checks import frequency, positive_array
 
 __all__ = ["WeightingConstants", "EN12299_WB", "weighting_wa", "weighting_wb", "weighting_wab", "weighting_gain"]
 
@@ -83,9 +83,11 @@ def weighting_wab(c: WeightingConstants = EN12299_WB) -> signal.TransferFunction
 def weighting_gain(f_hz: ArrayLike, which: str = "ab", c: WeightingConstants = EN12299_WB) -> NDArray[np.float64]:
     """Gain ``|H(i 2π f)|`` of ``W_a``, ``W_b`` or ``W_ab`` (``which`` = "a", "b", "ab")."""
     filters = {"a": weighting_wa, "b": weighting_wb, "ab": weighting_wab}
-    if which not in filters:
+    if not isinstance(which, str) or which not in filters:
         raise ValueError(f"unknown weighting {which!r}; expected one of 'a', 'b', 'ab'")
-    f = positive_array("f_hz", f_hz, "Hz")
+    if not isinstance(c, WeightingConstants):
+        raise TypeError(f"c must be a WeightingConstants, got {type(c).__name__}")
+    f = frequency("f_hz", f_hz)
     tf = filters[which](c)
     _, h = signal.freqs(tf.num, tf.den, worN=2 * np.pi * np.atleast_1d(f))
     return np.abs(h).reshape(f.shape)

@@ -81,7 +81,13 @@ def test_modal_mass_matches_the_closed_form_of_the_free_free_mode():
     assert rr.modal_mass(V) == pytest.approx(V.carbody_mass * x0**2 / 4, rel=1e-8)
 
 
-@pytest.mark.parametrize("f", [0.0, -8.0, float("nan"), [7.0, 8.0], "eight", None])
-def test_non_positive_target_frequency_is_refused(f):
+@pytest.mark.parametrize("f", [0.0, -8.0, float("nan"), 1e4])
+def test_target_frequency_outside_the_accepted_range_is_refused(f):
     with pytest.raises(ValueError, match="bending frequency"):
+        rr.bending_stiffness_for(V, f)
+
+
+@pytest.mark.parametrize("f", [[7.0, 8.0], "eight", None, True, 8 + 0j])
+def test_target_frequency_that_is_not_one_real_number_is_a_type_error(f):
+    with pytest.raises(TypeError, match="bending frequency"):
         rr.bending_stiffness_for(V, f)

@@ -62,7 +62,7 @@ def test_vehicle_file_overrides_apply(tmp_path):
         (["filtering", "--frequency", "0"], "f_hz must be finite and > 0"),
         (["filtering", "--frequency", "8", "--nmax", "0"], "n_max"),
         (["filtering", "--frequency", "8", "--nmax", "100000000"], "n_max"),
-        (["filtering", "--frequency", "1e308"], "too large"),
+        (["filtering", "--frequency", "1e308"], "above the largest accepted frequency"),
         (["modes", "--vehicle", "missing.json"], "cannot read vehicle file"),
         (["comfort"], "required"),
         ([], "required"),

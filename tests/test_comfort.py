@@ -183,7 +183,6 @@ def test_an_undamped_vehicle_is_refused_for_the_comfort_index():
 @pytest.mark.parametrize(
     ("kwargs", "message"),
     [
-        ({"weighting": "EN"}, "WeightingConstants"),
         ({"bands_hz": {"C": 10.0, "B1": (0.5, 20.0), "B2": (0.5, 20.0)}}, "pair"),
         ({"bands_hz": {"C": (0.5, 5.0, 10.0), "B1": (0.5, 20.0), "B2": (0.5, 20.0)}}, "pair"),
         ({"bands_hz": ((0.5, 10.0),)}, "band for each"),
@@ -192,3 +191,8 @@ def test_an_undamped_vehicle_is_refused_for_the_comfort_index():
 def test_malformed_comfort_options_are_refused(kwargs, message):
     with pytest.raises(ValueError, match=message):
         rr.comfort_index(V, 100.0, **kwargs)
+
+
+def test_a_weighting_that_is_not_weighting_constants_is_a_type_error():
+    with pytest.raises(TypeError, match="WeightingConstants"):
+        rr.comfort_index(V, 100.0, weighting="EN")

@@ -60,14 +60,21 @@ def test_velocities_scale_with_frequency():
     [
         (0.0, 15, "f_hz"),
         (-1.0, 15, "f_hz"),
-        ([1.17, 1.53], 15, "single number"),
-        (1e308, 15, "too large"),
+        (1e308, 15, "above the largest accepted frequency"),
+        (1e-9, 15, "below the smallest accepted frequency"),
         (8.0, 0, "n_max"),
-        (8.0, 2.5, "n_max"),
-        (8.0, True, "n_max"),
         (8.0, 10**8, "n_max"),
     ],
 )
 def test_bad_filtering_input_is_refused(f_hz, n_max, message):
     with pytest.raises(ValueError, match=message):
+        rr.filtering_velocities(V, f_hz, n_max)
+
+
+@pytest.mark.parametrize(
+    ("f_hz", "n_max", "message"),
+    [([1.17, 1.53], 15, "single real number"), ("8", 15, "f_hz"), (8.0, 2.5, "n_max"), (8.0, True, "n_max")],
+)
+def test_filtering_input_of_the_wrong_type_is_a_type_error(f_hz, n_max, message):
+    with pytest.raises(TypeError, match=message):
         rr.filtering_velocities(V, f_hz, n_max)

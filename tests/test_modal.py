@@ -60,8 +60,8 @@ def test_overdamped_single_body_gives_the_closed_form_frequency_and_damping():
     # Lock the bogies to the track and stiffen the carbody: its bounce on soft, heavily damped secondary
     # springs is an SDOF with omega_n^2 = k/m and zeta = c / (2 sqrt(k m)) > 1, read from two real eigenvalues.
     v = V.replace(
-        primary_vertical_stiffness=1e12, secondary_vertical_stiffness=1e5, secondary_vertical_damping=1e6,
-        secondary_longitudinal_stiffness=0.0, secondary_longitudinal_damping=0.0, bending_stiffness=1e14,
+        primary_vertical_stiffness=1e9, secondary_vertical_stiffness=2e4, secondary_vertical_damping=1e5,
+        secondary_longitudinal_stiffness=0.0, secondary_longitudinal_damping=0.0, bending_stiffness=1e12,
     )
     bounce = next(m for m in rr.modes(v) if m.name == "carbody bounce")
     k, c, m = 2 * v.secondary_vertical_stiffness, 2 * v.secondary_vertical_damping, v.carbody_mass

@@ -78,7 +78,7 @@ def test_damping_matrices_follow_the_stiffness_pattern_of_each_connection():
     )
     s = rr.system_matrices(v)
     modal = np.zeros((7, 7))
-    modal[2, 2] = s.K[2, 2] - rr.system_matrices(v.replace(bending_stiffness=1.0)).K[2, 2]
+    modal[2, 2] = (2 * np.pi * rr.bending_frequency(v)) ** 2 * rr.modal_mass(v)  # k_mc of eq. (12)
     np.testing.assert_allclose(s.C, tau * (s.K - modal), rtol=1e-12, atol=1e-9 * np.abs(s.C).max())
     np.testing.assert_allclose(s.P, tau * s.R, rtol=1e-12)
 

@@ -36,11 +36,15 @@ def test_wheelsets_lie_front_to_rear_at_plus_minus_ac_plus_minus_ab():
         ("bogie_inertia", float("nan"), "finite"),
         ("primary_vertical_stiffness", float("inf"), "finite"),
         ("secondary_vertical_damping", -10.0, ">= 0"),
-        ("bending_damping_ratio", 1.5, "< 1"),
+        ("bending_damping_ratio", 1.5, "above the largest accepted value, 0.2"),
         ("carbody_wheelbase", 30.0, "shorter than carbody_length"),
-        ("bogie_wheelbase", 20.0, "shorter than carbody_wheelbase"),
-        ("bogie_mass", "heavy", "real number"),
-        ("bogie_mass", True, "real number"),
+        ("bogie_wheelbase", 20.0, "above the largest accepted value, 4.5 m"),
+        ("carbody_mass", 1e-323, "below the smallest accepted value, 5000 kg"),
+        ("carbody_length", 1e200, "above the largest accepted value, 50 m"),
+        ("primary_vertical_stiffness", 1e24, "above the largest accepted value"),
+        ("secondary_vertical_stiffness", 1e300, "above the largest accepted value"),
+        ("secondary_vertical_damping", 1e9, "above the largest accepted value"),
+        ("carbody_mass", 10**401, "too large"),
     ],
 )
 def test_non_physical_parameter_is_refused_with_its_name_and_rule(field, value, rule):
@@ -49,9 +53,34 @@ def test_non_physical_parameter_is_refused_with_its_name_and_rule(field, value, 
     assert rule in str(info.value)
 
 
+@pytest.mark.parametrize("value", ["heavy", True, None, 3200 + 0j, [3200.0]])
+def test_a_parameter_that_is_not_a_real_number_is_a_type_error(value):
+    with pytest.raises(TypeError, match="bogie_mass must be a real number"):
+        V.replace(bogie_mass=value)
+
+
 def test_bogies_must_not_overlap():
     with pytest.raises(ValueError, match="bogies overlap"):
-        V.replace(bogie_wheelbase=10.0, carbody_wheelbase=9.0, carbody_length=26.0)
+        V.replace(bogie_wheelbase=4.0, carbody_wheelbase=3.5)
+
+
+def test_wheelsets_must_lie_under_the_carbody():
+    # the example: outer wheelsets 22.5 m from the centre of a 26 m carbody
+    with pytest.raises(ValueError, match="beyond the carbody ends"):
+        V.replace(carbody_wheelbase=41.0, bogie_wheelbase=4.0)
+
+
+@pytest.mark.parametrize(
+    ("changes", "message"),
+    [
+        ({"carbody_inertia": 1.5 * 34.0e3 * 13.0**2}, "radius of gyration"),  # more than all the mass at the ends
+        ({"carbody_inertia": 34.0e3 * 1.0**2}, "radius of gyration"),
+        ({"bending_stiffness": 1e7}, "bending frequency"),  # f_c of 0.46 Hz: below the suspension
+    ],
+)
+def test_inconsistent_carbody_is_refused(changes, message):
+    with pytest.raises(ValueError, match=message):
+        V.replace(**changes)
 
 
 def test_zero_damping_is_a_valid_vehicle():
