@@ -144,7 +144,7 @@ def positive_array(name: str, values: ArrayLike, unit: str, *, allow_empty: bool
 
 def ranged_array(name: str, values: ArrayLike, unit: str, limits: tuple[float, float], what: str,
                  reason: str) -> NDArray[np.float64]:
-    """``values`` finite, > 0 and within ``limits`` (inclusive), or an error naming ``name``, the value and the range."""
+    """``values`` finite, > 0 and within ``limits`` (inclusive), or an error naming ``name``, value and range."""
     arr = positive_array(name, values, unit)
     lo, hi = limits
     if np.any(arr < lo):

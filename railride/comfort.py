@@ -25,7 +25,7 @@ from railride.response import (
     _resonances,
     band_integrals,
     check_damped,
-    point_transfer,
+    resolved_transfer,
     resolving_grid,
 )
 from railride.track import track_coefficient
@@ -80,14 +80,17 @@ def comfort_grid(
     *,
     vehicle: Vehicle | None = None,
     speed_kmh: ArrayLike | None = None,
+    weighting: WeightingConstants = EN12299_WB,
 ) -> NDArray[np.float64]:
     """Frequency grid [Hz] spanning all bands, with every band edge a node and spacing at most ``df_hz``.
 
     Without a vehicle: evenly spaced between band edges. With ``vehicle``, the
     grid is refined where its modes ask for it (:func:`~railride.response.resolving_grid`:
-    at least 4 steps across every half-power width); with ``speed_kmh`` as well,
-    it also has at least 4 steps per ripple period of the wheelset delays at
-    the lowest speed. This is the grid :func:`comfort_index` solves a vehicle on.
+    at least 4 steps across every half-power width). With ``speed_kmh`` as
+    well, it also has at least 4 steps per ripple period of the wheelset
+    delays at the lowest speed, and it is halved until N_MVZ on every other
+    node agrees within 0.2 % (:func:`~railride.response.resolved_transfer`):
+    this is the grid :func:`comfort_index` solves a vehicle on.
 
     Raises
     ------
@@ -110,12 +113,14 @@ def comfort_grid(
             raise TypeError("comfort_grid: speed_kmh needs the vehicle (its wheelbases set the delay ripple)")
         return resolving_grid(edges, step)
     vehicle = _checks.vehicle("vehicle", vehicle)
-    resonances = _resonances(vehicle)
-    check_damped(resonances)
-    delay = None
-    if speed_kmh is not None:
-        delay = float(_checks.speed_ms(speed_kmh).min()) / (2 * (vehicle.a_c + vehicle.a_b))
-    return resolving_grid(edges, step, resonances, delay)
+    if speed_kmh is None:
+        resonances = _resonances(vehicle)
+        check_damped(resonances)
+        return resolving_grid(edges, step, resonances)
+    bands = _checked_bands(bands_hz)
+    transfer, _ = resolved_transfer(vehicle, [bands[k] for k in POINTS], speed_kmh, step,
+                                    lambda f: weighting_gain(f, "ab", weighting) ** 2, "the comfort index")
+    return transfer.f_hz
 
 
 @dataclass(frozen=True)
@@ -202,8 +207,12 @@ def comfort_index(
     if isinstance(model, Vehicle):
         if not np.any(system_matrices(model).C):
             raise ValueError("the vehicle has no damping at all: its resonant response, and N_MVZ, are unbounded")
-        model = point_transfer(model, comfort_grid(bands_hz, df_hz, vehicle=model, speed_kmh=speeds))
-    elif not isinstance(model, PointTransfer):
+        _, mean_square = resolved_transfer(model, [bands_hz[k] for k in POINTS], speeds, _step(df_hz),
+                                           lambda f: weighting_gain(f, "ab", weighting) ** 2, "the comfort index",
+                                           track)
+        mean_square = mean_square.reshape(speeds.shape + (3,))
+        return _result(speeds, track, mean_square)
+    if not isinstance(model, PointTransfer):
         raise TypeError(f"model must be a Vehicle or a PointTransfer, got {type(model).__name__}")
     f = model.f_hz
     if np.diff(f).max(initial=0.0) > MAX_DF_HZ + 1e-12:
@@ -212,6 +221,10 @@ def comfort_index(
               "vehicle itself")
     mean_square = band_integrals(model, speeds, track, [bands_hz[k] for k in POINTS],
                                  weighting_gain(f, "ab", weighting) ** 2, "the comfort index", remedy)
+    return _result(speeds, track, mean_square)
+
+
+def _result(speeds: NDArray[np.float64], track: str, mean_square: NDArray[np.float64]) -> ComfortIndex:
     n_mv = 6 * norm.ppf(0.95) * np.sqrt(mean_square)
     values = {k: (float(n_mv[..., i]) if n_mv.ndim == 1 else n_mv[..., i]) for i, k in enumerate(POINTS)}
     return ComfortIndex(speed_kmh=float(speeds) if speeds.ndim == 0 else speeds, track=track, **values)

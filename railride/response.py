@@ -21,7 +21,8 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from railride import _checks
-from railride._checks import band, frequency_grid, speed_kmh as checked_speed_kmh, speed_ms
+from railride._checks import band, frequency_grid, speed_ms
+from railride._checks import speed_kmh as checked_speed_kmh
 from railride.model import point_output_vectors, system_matrices
 from railride.track import temporal_psd, track_coefficient
 from railride.vehicle import Vehicle, wheelset_offsets
@@ -35,6 +36,7 @@ __all__ = [
     "acceleration_psd",
     "rms_acceleration",
     "resolving_grid",
+    "resolved_transfer",
     "DEFAULT_STEP_HZ",
 ]
 
@@ -48,9 +50,17 @@ TAIL_GRADING = 8
 """Away from a resonance the automatic grid (:func:`resolving_grid`) steps at most ``d / 8``, ``d`` the distance
 to the resonance frequency, so the tails of the peak are followed as closely as its top."""
 
-POSTERIORI_TOLERANCE = 3e-3
-"""For a transfer built by hand (no modal data to check the grid against), the band integrals on the grid and on
-every other node must agree within 0.3 %: the trapezoid error of the full grid is then below about 0.1 %."""
+POSTERIORI_TOLERANCE = 2e-3
+"""Accuracy checked after integrating: N_MVZ (or the rms) on the grid and on every other node of it must agree
+within 0.2 %. For the trapezoid rule the difference is about three times the error of the full grid, so halving
+the grid then changes the result by about 0.05 %, half the book's 0.1 % tolerance. A vehicle's grid is halved
+until it passes (at most :data:`MAX_REFINEMENTS` times); a transfer that fails is refused."""
+
+MAX_REFINEMENTS = 4
+"""Largest number of halvings of a vehicle's grid when the a-posteriori check asks for it."""
+
+MAX_NODES = 400_000
+"""Largest grid a vehicle is solved on (the 0.5–20 Hz band at 5e-5 Hz)."""
 
 DEFAULT_STEP_HZ = 0.04
 """Default (coarsest) spacing of an integration grid [Hz]: halving it changes N_MVZ of Table 1 by at most 0.01 %."""
@@ -187,7 +197,10 @@ def point_transfer(vehicle: Vehicle, f_hz: ArrayLike) -> PointTransfer:
     """
     vehicle = _checks.vehicle("vehicle", vehicle)
     f = frequency_grid("f_hz", f_hz)
-    resonances = _resonances(vehicle)
+    return _solve(vehicle, f, _resonances(vehicle))
+
+
+def _solve(vehicle: Vehicle, f: NDArray[np.float64], resonances: tuple[tuple[str, float, float], ...]) -> PointTransfer:
     s = system_matrices(vehicle)
     w = 2 * np.pi * f[:, None, None]
     d = 1 / np.sqrt(np.diag(s.M))  # mass normalisation: every entry in 1/s^2
@@ -384,6 +397,44 @@ def check_resolved(transfer: PointTransfer, speed_kmh: NDArray[np.float64], band
                 )
 
 
+def _integrate(
+    transfer: PointTransfer,
+    speeds: NDArray[np.float64],
+    a: float,
+    bands: list[tuple[float, float]],
+    gain2: NDArray[np.float64] | None,
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """``(1/pi) ∫ G_k |W|² d omega`` per point on the grid and the relative change of its square root on every
+    other node, both of shape ``(n_speeds, 3)`` (speeds flattened, evaluated in chunks of bounded memory)."""
+    f = transfer.f_hz
+    gain = np.ones_like(f) if gain2 is None else gain2
+    weights = np.stack([band_weights(f, lo, hi) for lo, hi in bands]) * gain
+    coarse = np.stack([_every_other_node_weights(f, lo, hi) for lo, hi in bands]) * gain
+    flat = speeds.reshape(-1)
+    chunk = max(1, _CHUNK // f.size)
+    out = np.empty((flat.size, 3))
+    half = np.empty((flat.size, 3))
+    omega = transfer.omega
+    for start in range(0, flat.size, chunk):
+        part = flat[start : start + chunk]
+        g = temporal_psd(omega, part * _checks.KMH, a)
+        psd = g[:, None, :] * omega**4 * np.abs(transfer.frf(part)) ** 2  # (chunk, 3, n_f)
+        out[start : start + chunk] = np.einsum("skf,kf->sk", psd, weights) / np.pi
+        half[start : start + chunk] = np.einsum("skf,kf->sk", psd, coarse) / np.pi
+    with np.errstate(all="ignore"):
+        change = np.where(out > 0, np.abs(np.sqrt(half / out) - 1), 0.0)
+    return out, change
+
+
+def _posteriori(change: NDArray[np.float64], what: str, remedy: str) -> None:
+    if not np.all(change <= POSTERIORI_TOLERANCE):
+        k = int(np.argmax(np.nanmax(np.where(np.isfinite(change), change, np.inf), axis=0)))
+        raise ValueError(
+            f"the grid does not resolve the response at {POINTS[k]}: on every other node {what} changes by "
+            f"{100 * float(np.nanmax(change)):.2g} % (more than {100 * POSTERIORI_TOLERANCE:g} %); {remedy}"
+        )
+
+
 def band_integrals(
     transfer: PointTransfer,
     speed_kmh: ArrayLike,
@@ -396,44 +447,59 @@ def band_integrals(
     """``(1/pi) ∫ G_k(omega) |W(omega)|² d omega`` over the band of each point k (trapezoid rule).
 
     ``gain2`` is the squared weighting on the grid (``None``: unweighted).
-    Checks the grid first (:func:`check_resolved`), evaluates the speeds in
-    chunks (bounded memory), refuses a non-finite result, and for a transfer
-    without modal data compares with the integral on every other node
-    (:data:`POSTERIORI_TOLERANCE`). Shape ``speed.shape + (3,)``.
+    Checks the grid before (:func:`check_resolved`) and after integrating
+    (the square root of the result on every other node agrees within
+    :data:`POSTERIORI_TOLERANCE`), and refuses a non-finite result. Shape
+    ``speed.shape + (3,)``.
     """
     speeds = checked_speed_kmh(speed_kmh)
     a = track_coefficient(track)
     check_resolved(transfer, speeds, bands, remedy)
-    f = transfer.f_hz
-    gain = np.ones_like(f) if gain2 is None else gain2
-    weights = np.stack([band_weights(f, lo, hi) for lo, hi in bands]) * gain
-    posteriori = transfer.resonances is None
-    if posteriori:
-        coarse = np.stack([_every_other_node_weights(f, lo, hi) for lo, hi in bands]) * gain
-    flat = speeds.reshape(-1)
-    chunk = max(1, _CHUNK // f.size)
-    out = np.empty((flat.size, 3))
-    half = np.empty((flat.size, 3))
-    omega = transfer.omega
-    for start in range(0, flat.size, chunk):
-        part = flat[start : start + chunk]
-        g = temporal_psd(omega, part * _checks.KMH, a)
-        psd = g[:, None, :] * omega**4 * np.abs(transfer.frf(part)) ** 2  # (chunk, 3, n_f)
-        out[start : start + chunk] = np.einsum("skf,kf->sk", psd, weights) / np.pi
-        if posteriori:
-            half[start : start + chunk] = np.einsum("skf,kf->sk", psd, coarse) / np.pi
+    out, change = _integrate(transfer, speeds, a, bands, gain2)
     _checks.finite_result(what, out, f"speed_kmh = {_checks.show(speed_kmh)}")
-    if posteriori:
-        with np.errstate(all="ignore"):
-            change = np.abs(np.sqrt(half / out) - 1)
-        change = np.where(out > 0, change, 0.0)
-        if not np.all(change <= POSTERIORI_TOLERANCE):
-            k = int(np.argmax(np.nanmax(change, axis=0)))
-            raise ValueError(
-                f"the transfer's grid does not resolve the response at {POINTS[k]}: on every other node the result "
-                f"changes by {100 * np.nanmax(change):.2g} % (> {100 * POSTERIORI_TOLERANCE:g} %); {remedy}"
-            )
+    _posteriori(change, what, remedy)
     return out.reshape(speeds.shape + (3,))
+
+
+def resolved_transfer(
+    vehicle: Vehicle,
+    bands: list[tuple[float, float]],
+    speed_kmh: ArrayLike,
+    df_hz: float,
+    gain: Any = None,
+    what: str = "the result",
+    track: str = "low",
+) -> tuple[PointTransfer, NDArray[np.float64]]:
+    """Solve ``vehicle`` on a grid that passes every accuracy check for ``bands`` at ``speed_kmh``.
+
+    Starts from :func:`resolving_grid` (band edges as nodes, resonances and
+    delay ripple resolved a priori) and halves the grid until the a-posteriori
+    check passes. ``gain(f)`` gives the squared weighting on a grid (``None``:
+    unweighted). Returns the transfer and its band integrals (flattened speeds, 3).
+
+    Raises
+    ------
+    ValueError
+        For an undamped mode, an ill-conditioned solve, or a response that
+        :data:`MAX_REFINEMENTS` halvings do not resolve.
+    """
+    vehicle = _checks.vehicle("vehicle", vehicle)
+    speeds = checked_speed_kmh(speed_kmh)
+    resonances = _resonances(vehicle)
+    check_damped(resonances)
+    delay = float(speeds.min()) * _checks.KMH / (2 * (vehicle.a_c + vehicle.a_b))
+    edges = sorted({e for lo, hi in bands for e in (lo, hi)})
+    f = resolving_grid(edges, df_hz, resonances, delay)
+    a = track_coefficient(track)
+    for _ in range(MAX_REFINEMENTS + 1):
+        transfer = _solve(vehicle, f, resonances)
+        out, change = _integrate(transfer, speeds, a, bands, None if gain is None else gain(f))
+        _checks.finite_result(what, out, f"speed_kmh = {_checks.show(speed_kmh)}")
+        if np.all(change <= POSTERIORI_TOLERANCE) or 2 * f.size > MAX_NODES:
+            break
+        f = np.sort(np.concatenate([f, (f[1:] + f[:-1]) / 2]))
+    _posteriori(change, what, f"even on {f.size} nodes; this vehicle's response is too sharp to integrate")
+    return transfer, out
 
 
 def rms_acceleration(
@@ -476,17 +542,13 @@ def rms_acceleration(
     if isinstance(model, Vehicle):
         lo, hi = band("band_hz", *(DEFAULT_BAND_HZ if band_hz is None else _pair(band_hz)))
         speeds = checked_speed_kmh(speed_kmh)
-        resonances = _resonances(model)
-        check_damped(resonances)
-        delay = float(speeds.min()) * _checks.KMH / (2 * (model.a_c + model.a_b))
-        model = point_transfer(model, resolving_grid([lo, hi], DEFAULT_STEP_HZ, resonances, delay))
-    else:
-        model = _transfer(model, "rms_acceleration")
-        f = model.f_hz
-        lo, hi = (f[0], f[-1]) if band_hz is None else band("band_hz", *_pair(band_hz))
+        _, out = resolved_transfer(model, [(lo, hi)] * 3, speeds, DEFAULT_STEP_HZ, None, "the rms acceleration", track)
+        return np.sqrt(out).reshape(speeds.shape + (3,))
+    model = _transfer(model, "rms_acceleration")
+    f = model.f_hz
+    lo, hi = (f[0], f[-1]) if band_hz is None else band("band_hz", *_pair(band_hz))
     remedy = "pass the vehicle itself, or solve the transfer on a finer grid"
-    return np.sqrt(band_integrals(model, speed_kmh, track, [(lo, hi)] * 3, None, "the mean square acceleration",
-                                  remedy))
+    return np.sqrt(band_integrals(model, speed_kmh, track, [(lo, hi)] * 3, None, "the rms acceleration", remedy))
 
 
 def _pair(edges: Any) -> tuple[Any, Any]:

@@ -181,10 +181,10 @@ class Vehicle:
     --------
     >>> PAPER_VEHICLE.replace(carbody_mass=40e3).carbody_mass
     40000.0
-    >>> PAPER_VEHICLE.replace(carbody_length=1e200)
+    >>> PAPER_VEHICLE.replace(carbody_length=1e200)  # doctest: +ELLIPSIS
     Traceback (most recent call last):
     ...
-    ValueError: carbody_length = 1e+200 m is above the largest accepted value, 50 m (tram modules from ~6 m to coaches of 26–28 m, generous (Table 1: 26 m))
+    ValueError: carbody_length = 1e+200 m is above the largest accepted value, 50 m (...)
     """
 
     carbody_mass: float
