@@ -17,7 +17,6 @@ from scipy.stats import norm
 
 from railride import _checks
 from railride._checks import band, positive_scalar
-from railride.model import system_matrices
 from railride.response import (
     DEFAULT_STEP_HZ,
     POINTS,
@@ -205,8 +204,6 @@ def comfort_index(
     speeds = _checks.speed_kmh(speed_kmh)
     track_coefficient(track)  # an unknown track is refused before any solve
     if isinstance(model, Vehicle):
-        if not np.any(system_matrices(model).C):
-            raise ValueError("the vehicle has no damping at all: its resonant response, and N_MVZ, are unbounded")
         _, mean_square = resolved_transfer(model, [bands_hz[k] for k in POINTS], speeds, _step(df_hz),
                                            lambda f: weighting_gain(f, "ab", weighting) ** 2, "the comfort index",
                                            track)

@@ -371,6 +371,8 @@ def load_overrides(path: str | Path) -> dict[str, Any]:
     except RecursionError:
         raise ValueError(f"vehicle file {where} is nested too deeply to be a table of parameters") from None
     except (ValueError, tomllib.TOMLDecodeError) as exc:  # JSONDecodeError, TOMLDecodeError, too many digits
+        if "integer string conversion" in str(exc):
+            raise ValueError(f"vehicle file {where} holds an integer of more than 4300 digits") from None
         raise ValueError(short(f"vehicle file {where} is not valid {suffix[1:].upper()}: {exc}", MESSAGE_LIMIT)) \
             from None
     if not isinstance(data, dict):

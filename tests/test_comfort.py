@@ -176,8 +176,32 @@ def test_an_undamped_vehicle_is_refused_for_the_comfort_index():
         bending_damping_ratio=0.0, secondary_vertical_damping=0.0,
         secondary_longitudinal_damping=0.0, primary_vertical_damping=0.0,
     )
-    with pytest.raises(ValueError, match="no damping"):
+    with pytest.raises(ValueError, match="mode 'carbody bounce' .* is undamped .* the comfort index is unbounded"):
         rr.comfort_index(undamped, 100.0)
+
+
+def test_vertical_dampers_at_zero_leave_the_bounce_undamped_and_are_refused():
+    # the case: longitudinal and bending damping kept; the index was 8.4 to 34.5 depending on the grid
+    v = V.replace(secondary_vertical_damping=0.0, primary_vertical_damping=0.0)
+    bounce = next(m for m in rr.modes(v) if m.name == "carbody bounce")
+    assert bounce.damping_ratio < 1e-3
+    with pytest.raises(ValueError, match="mode 'carbody bounce' .* is undamped"):
+        rr.comfort_index(v, 250.0)
+
+
+def test_a_lightly_damped_vehicle_is_solved_on_a_refined_grid_that_resolves_its_resonance():
+    light = V.replace(secondary_vertical_damping=1.0e3, primary_vertical_damping=1.0e3)
+    bounce = next(m for m in rr.modes(light) if m.name == "carbody bounce")
+    width = 2 * bounce.damping_ratio * bounce.frequency_hz  # half-power width, well below the 0.04 Hz default step
+    f = rr.comfort_grid(vehicle=light, speed_kmh=250.0)
+    near = (f > bounce.frequency_hz - width / 2) & (f < bounce.frequency_hz + width / 2)
+    assert width < 0.04 and near.sum() >= 4
+    # the default uniform grid does not resolve it: a transfer on it is refused with the reason
+    with pytest.raises(ValueError, match="does not resolve mode 'carbody bounce'"):
+        rr.comfort_index(rr.point_transfer(light, rr.comfort_grid()), 250.0)
+    refined = rr.comfort_index(light, 250.0)
+    finer = rr.comfort_index(rr.point_transfer(light, rr.comfort_grid(df_hz=width / 16)), 250.0)
+    assert refined.C == pytest.approx(finer.C, rel=1e-3)
 
 
 @pytest.mark.parametrize(

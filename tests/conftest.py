@@ -1,0 +1,88 @@
+"""Shared fixtures and the hypothesis profiles of the test suite.
+
+Profiles: ``ci`` (the default, and what CI=true runs) is deterministic — derandomised, so every run draws the
+same examples, with no example database and no deadline (the machine is shared) — and keeps the property tests to
+a modest number of examples. ``deep`` draws many more, randomly: ``HYPOTHESIS_PROFILE=deep pytest tests``.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import io
+import os
+import subprocess
+import sys
+from dataclasses import dataclass
+
+import pytest
+from hypothesis import HealthCheck, settings
+
+import railride as rr
+
+settings.register_profile(
+    "ci",
+    derandomize=True,
+    max_examples=30,
+    deadline=None,
+    database=None,
+    print_blob=True,
+    suppress_health_check=[HealthCheck.too_slow, HealthCheck.function_scoped_fixture],
+)
+settings.register_profile(
+    "deep", max_examples=300, deadline=None, suppress_health_check=[HealthCheck.too_slow,
+                                                                    HealthCheck.function_scoped_fixture]
+)
+_profile = os.environ.get("HYPOTHESIS_PROFILE", "ci")
+if os.environ.get("CI", "").lower() == "true":
+    _profile = "ci"
+settings.load_profile(_profile)
+
+
+@dataclass(frozen=True)
+class CliResult:
+    """Exit status and the two output streams of one command-line run."""
+
+    returncode: int
+    stdout: str
+    stderr: str
+
+
+@pytest.fixture(scope="session")
+def paper_vehicle() -> rr.Vehicle:
+    """The vehicle of Table 1."""
+    return rr.PAPER_VEHICLE
+
+
+@pytest.fixture(scope="session")
+def paper_transfer(paper_vehicle) -> rr.PointTransfer:
+    """Table 1 solved on the default comfort grid (solved once per session)."""
+    return rr.point_transfer(paper_vehicle, rr.comfort_grid())
+
+
+def _in_process(*args: str) -> CliResult:
+    from railride.cli import main
+
+    out, err = io.StringIO(), io.StringIO()
+    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+        try:
+            code = main(list(args))
+        except SystemExit as exc:  # argparse exits on a usage error
+            code = exc.code if isinstance(exc.code, int) else 1
+    return CliResult(code, out.getvalue(), err.getvalue())
+
+
+def _subprocess(*args: str) -> CliResult:
+    done = subprocess.run([sys.executable, "-m", "railride", *args], capture_output=True, text=True, timeout=120)
+    return CliResult(done.returncode, done.stdout, done.stderr)
+
+
+@pytest.fixture(scope="session")
+def run_cli():
+    """``run_cli(*args)``: the command line run in this process (fast; any uncaught exception fails the test)."""
+    return _in_process
+
+
+@pytest.fixture(scope="session")
+def run_cli_process():
+    """``run_cli_process(*args)``: ``python -m railride *args`` in a fresh interpreter, as a user runs it."""
+    return _subprocess
