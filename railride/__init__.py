@@ -23,7 +23,7 @@ from railride.model import DOF_NAMES, system_matrices
 from railride.paper import ERRATA
 from railride.response import POINTS, PointTransfer, acceleration_psd, point_transfer, rms_acceleration
 from railride.track import TRACK_QUALITY, spatial_psd, track_psd
-from railride.vehicle import PAPER_VEHICLE, Vehicle, vehicle_from_file
+from railride.vehicle import PAPER_VEHICLE, PARAMETER_RANGES, Vehicle, parameter_ranges_columns, vehicle_from_file
 from railride.weighting import EN12299_WB, WeightingConstants, weighting_gain, weighting_wa, weighting_wab, weighting_wb
 
 __all__ = [
@@ -32,6 +32,7 @@ __all__ = [
     "EN12299_WB",
     "ERRATA",
     "PAPER_VEHICLE",
+    "PARAMETER_RANGES",
     "POINTS",
     "TRACK_QUALITY",
     "ComfortIndex",
@@ -55,6 +56,7 @@ __all__ = [
     "modes",
     "natural_frequencies",
     "paper",
+    "parameter_ranges_columns",
     "point_transfer",
     "rms_acceleration",
     "spatial_psd",

@@ -172,7 +172,7 @@ def positive_scalar(name: str, value: object, unit: str) -> float:
 def speed_kmh(speed: ArrayLike, name: str = "speed_kmh") -> NDArray[np.float64]:
     """Validated running speed(s) in km/h, within :data:`SPEED_RANGE_KMH`."""
     return ranged_array(name, speed, "km/h", SPEED_RANGE_KMH, "speed",
-                        "the model is for running vehicles, below the wheel-rail speed record")
+                        "a running vehicle, up to the wheel-rail speed record of 575 km/h")
 
 
 def speed_ms(speed: ArrayLike, name: str = "speed_kmh") -> NDArray[np.float64]:

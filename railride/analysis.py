@@ -23,7 +23,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from scipy.signal import find_peaks
 
-from railride._checks import positive_array
+from railride._checks import positive_array, real_array, scalar
 from railride.geometric import FilterFamily
 
 __all__ = ["Minima", "FilterMatch", "local_minima", "match_filtering_velocities"]
@@ -110,13 +110,15 @@ def local_minima(x: ArrayLike, y: ArrayLike, *, min_prominence: float = 0.0, log
 
     Raises
     ------
+    TypeError
+        If ``x``, ``y`` or ``min_prominence`` are not real numbers (bools, strings, complex, None).
     ValueError
         If the arrays are not one-dimensional of equal length ``>= 3``, ``x``
         is not strictly increasing, a value is not finite, ``y`` is not
         positive while ``log`` is true, or ``min_prominence`` is negative.
     """
-    xa = np.asarray(x, dtype=float)
-    ya = np.asarray(y, dtype=float)
+    xa = real_array("x", x, "")
+    ya = real_array("y", y, "", allow_empty=True)
     if xa.ndim != 1 or ya.ndim != 1 or xa.size != ya.size:
         raise ValueError(f"x and y must be one-dimensional of equal length, got shapes {xa.shape} and {ya.shape}")
     if xa.size < 3:
@@ -127,7 +129,7 @@ def local_minima(x: ArrayLike, y: ArrayLike, *, min_prominence: float = 0.0, log
         raise ValueError("x must be strictly increasing")
     if log and np.any(ya <= 0):
         raise ValueError("y must be > 0 when log=True (the prominence is measured in decades)")
-    prom = float(min_prominence)
+    prom = scalar("min_prominence", min_prominence, "")
     if not np.isfinite(prom) or prom < 0:
         raise ValueError(f"min_prominence must be finite and >= 0, got {min_prominence!r}")
     scale = np.log10(ya) if log else ya

@@ -410,6 +410,7 @@ def _integrate(
     gain = np.ones_like(f) if gain2 is None else gain2
     weights = np.stack([band_weights(f, lo, hi) for lo, hi in bands]) * gain
     coarse = np.stack([_every_other_node_weights(f, lo, hi) for lo, hi in bands]) * gain
+    pair = np.stack([weights, coarse])  # (2, 3, n_f): the grid and every other node, in one pass
     flat = speeds.reshape(-1)
     chunk = max(1, _CHUNK // f.size)
     out = np.empty((flat.size, 3))
@@ -418,9 +419,10 @@ def _integrate(
     for start in range(0, flat.size, chunk):
         part = flat[start : start + chunk]
         g = temporal_psd(omega, part * _checks.KMH, a)
-        psd = g[:, None, :] * omega**4 * np.abs(transfer.frf(part)) ** 2  # (chunk, 3, n_f)
-        out[start : start + chunk] = np.einsum("skf,kf->sk", psd, weights) / np.pi
-        half[start : start + chunk] = np.einsum("skf,kf->sk", psd, coarse) / np.pi
+        h = transfer.frf(part)  # (chunk, 3, n_f)
+        psd = (h.real**2 + h.imag**2) * (g * omega**4)[:, None, :]
+        both = np.einsum("skf,wkf->wsk", psd, pair) / np.pi
+        out[start : start + chunk], half[start : start + chunk] = both[0], both[1]
     with np.errstate(all="ignore"):
         change = np.where(out > 0, np.abs(np.sqrt(half / out) - 1), 0.0)
     return out, change

@@ -34,6 +34,18 @@ mode, ``zeta_c = c_mc / (2 m_mc omega_c)``; for the Kelvin–Voigt beam of eq. 4
 this is ``zeta_c = mu * omega_c / (2 E)``. The preset uses 2 %, the middle of
 the 1–3 % range measured on passenger carbodies (see the book's model chapter
 for the sources and for how much the results depend on it).
+
+Accepted values
+---------------
+Every field has a physical range, written down once in :data:`PARAMETER_RANGES`
+with the reasoning for each bound (:func:`parameter_ranges_columns` gives it as a
+table for the book); :data:`RELATIONS` lists the checks between fields
+(wheelsets on the carbody, bogies apart, radius of gyration, bending
+frequency). A value outside them is refused with a ``ValueError`` naming the
+field, the value and the range; a value that is not a real number with a
+``TypeError``. Vehicle files (:func:`vehicle_from_file`) are limited to
+:data:`MAX_FILE_BYTES`, must be regular files, and every error names the file
+and the key.
 """
 
 from __future__ import annotations
@@ -58,6 +70,8 @@ __all__ = [
     "MAX_FILE_BYTES",
     "PAPER_VEHICLE",
     "PARAMETER_RANGES",
+    "RADIUS_OF_GYRATION_RANGE",
+    "RELATIONS",
     "Vehicle",
     "load_overrides",
     "parameter_ranges_columns",
@@ -129,13 +143,12 @@ def parameter_ranges_columns() -> dict[str, list[str]]:
     --------
     >>> cols = parameter_ranges_columns()
     >>> cols["field"][0], cols["lowest"][0], cols["highest"][0], cols["unit"][0]
-    ('carbody_mass', '5e+03', '2e+05', 'kg')
+    ('carbody_mass', '5000', '200000', 'kg')
     """
     paper = PAPER_VEHICLE.as_dict()
     cols: dict[str, list[str]] = {k: [] for k in ("field", "Table 1", "lowest", "highest", "unit", "reason")}
     for name, (lo, hi, unit, reason) in PARAMETER_RANGES.items():
-        for key, value in zip(cols, (name, f"{paper[name]:.4g}", f"{lo:.0e}" if lo else "0", f"{hi:.0e}", unit,
-                                     reason), strict=True):
+        for key, value in zip(cols, (name, f"{paper[name]:g}", f"{lo:g}", f"{hi:g}", unit, reason), strict=True):
             cols[key].append(value)
     return cols
 

@@ -180,12 +180,15 @@ def test_any_bytes_give_a_vehicle_or_one_clean_error_line(tmp_path_factory, run_
 # -- a real process ---------------------------------------------------------------------------------------------
 
 
-def test_output_to_a_closed_pipe_ends_quietly(tmp_path):
-    # enough output (about 1 MB) that the pipe is still being written when the reader goes away
-    for nmax in ("15", "10000"):
-        cmd = f"{sys.executable} -m railride filtering --frequency 8 --nmax {nmax} --json | head -c 10"
-        done = subprocess.run(["bash", "-c", cmd], capture_output=True, text=True, timeout=120)
-        assert done.stdout == "{\n  \"frequ"[:10] and done.stderr == "", done.stderr[-2000:]
+def test_output_to_a_closed_pipe_ends_quietly():
+    command = f"{sys.executable} -m railride filtering --frequency 8 --json"
+    # the issue's case: the reader takes 10 bytes and leaves
+    done = subprocess.run(["bash", "-c", f"{command} | head -c 10"], capture_output=True, text=True, timeout=120)
+    assert done.stdout == '{\n  "frequ' and done.stderr == "", done.stderr[-2000:]
+    # a reader that is gone before the first byte is written: the write fails for certain, status 128 + SIGPIPE
+    done = subprocess.run(["bash", "-c", f"{command} | true; exit ${{PIPESTATUS[0]}}"], capture_output=True,
+                          text=True, timeout=120)
+    assert done.returncode == 141 and done.stderr == "", done.stderr[-2000:]
 
 
 def test_a_hostile_file_in_a_fresh_process_gives_one_line_and_exit_2(tmp_path, run_cli_process):

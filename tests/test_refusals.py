@@ -173,7 +173,8 @@ def test_the_ranges_table_for_the_book_has_a_row_per_field():
     assert cols["field"] == list(PARAMETER_RANGES)
     assert {len(c) for c in cols.values()} == {len(PARAMETER_RANGES)}
     row = cols["field"].index("carbody_mass")
-    assert (cols["Table 1"][row], cols["lowest"][row], cols["highest"][row]) == ("3.4e+04", "5e+03", "2e+05")
+    assert cols["highest"][cols["field"].index("bogie_wheelbase")] == "4.5"
+    assert (cols["Table 1"][row], cols["lowest"][row], cols["highest"][row]) == ("34000", "5000", "200000")
 
 
 def test_unknown_parameters_are_listed_compactly(paper_vehicle):
