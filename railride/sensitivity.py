@@ -1,0 +1,97 @@
+"""How a result depends on one vehicle parameter: the comfort index swept over the values of a field.
+
+The paper leaves some values out (the carbody structural damping) and the
+chapters show how much the comfort index depends on them. One function does
+that sweep for every chapter, so the tables cannot disagree.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+from railride.comfort import comfort_index
+from railride.response import POINTS
+from railride.vehicle import Vehicle
+
+__all__ = ["ComfortSweep", "comfort_sweep"]
+
+
+@dataclass(frozen=True)
+class ComfortSweep:
+    """N_MVZ at C, B1, B2 for each value of one vehicle field.
+
+    Attributes
+    ----------
+    field : str
+        The :class:`~railride.Vehicle` field that was varied.
+    values : ndarray, shape (n,)
+        Its values (SI units of the field).
+    speed_kmh : float
+        Running speed [km/h].
+    track : str
+        Track quality.
+    n_mv : ndarray, shape (n, 3)
+        N_MVZ at C, B1, B2 (columns in the order of :data:`railride.POINTS`).
+    """
+
+    field: str
+    values: NDArray[np.float64]
+    speed_kmh: float
+    track: str
+    n_mv: NDArray[np.float64]
+
+    def columns(self) -> dict[str, NDArray[np.float64]]:
+        """``{field: values, "N_MV_C": …, "N_MV_B1": …, "N_MV_B2": …}`` (for a table or a CSV file)."""
+        return {self.field: self.values, **{f"N_MV_{p}": self.n_mv[:, k] for k, p in enumerate(POINTS)}}
+
+
+def comfort_sweep(
+    vehicle: Vehicle, field: str, values: Sequence[float], speed_kmh: float = 250.0, track: str = "low"
+) -> ComfortSweep:
+    """The comfort index N_MVZ (eqs. 26–27) at one speed for each value of one vehicle field.
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+        The base vehicle; every other field is kept.
+    field : str
+        Name of the field to vary, e.g. ``"bending_damping_ratio"``.
+    values : sequence of float
+        Values of the field (each validated like any vehicle).
+    speed_kmh : float
+        Running speed [km/h].
+    track : {"low", "high"}
+        Track quality (eq. 2).
+
+    Returns
+    -------
+    ComfortSweep
+
+    Raises
+    ------
+    ValueError
+        For an unknown field, an empty ``values``, or a value the vehicle refuses.
+    TypeError
+        If ``vehicle`` is not a :class:`~railride.Vehicle`.
+
+    Examples
+    --------
+    >>> import railride as rr
+    >>> s = comfort_sweep(rr.PAPER_VEHICLE, "bending_damping_ratio", [0.01, 0.03])
+    >>> bool(s.n_mv[0, 0] > s.n_mv[1, 0])  # more structural damping, less response at the centre
+    True
+    """
+    if not isinstance(vehicle, Vehicle):
+        raise TypeError(f"vehicle must be a Vehicle, got {type(vehicle).__name__}")
+    vals = np.asarray(values, dtype=float).ravel()
+    if vals.size == 0:
+        raise ValueError("values must hold at least one value")
+    rows = []
+    for x in vals:
+        ci = comfort_index(vehicle.replace(**{field: float(x)}), speed_kmh, track)
+        rows.append([ci.C, ci.B1, ci.B2])
+    return ComfortSweep(field, vals, float(speed_kmh), track, np.array(rows))
