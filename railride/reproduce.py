@@ -111,6 +111,6 @@ def reproduce_all(out_dir: str | Path, vehicle: Vehicle = PAPER_VEHICLE, *, prog
     show = sys.stderr.isatty() if progress is None else progress
     written: list[Path] = []
     items = _outputs(vehicle)
-    for name, write in tqdm(items, desc="reproducing", unit="item", disable=not show, file=sys.stderr):
+    for _name, write in tqdm(items, desc="reproducing", unit="item", disable=not show, file=sys.stderr):
         written += write(out)
     return written
