@@ -17,16 +17,29 @@ parse:
 bibtex_bibfiles:
   - book/references.bib
 
+# The repository's home: set `url` here and the same value in pyproject.toml's [project.urls] (a test checks that
+# they agree). While it is the placeholder, tools/repository_buttons.py keeps the repository and issue buttons off.
+repository:
+  url: https://github.com/OWNER/railride  # PLACEHOLDER: replace OWNER with the account or organisation
+  path_to_book: .
+  branch: main
+
 html:
-  use_issues_button: false
-  use_repository_button: false
+  use_repository_button: true
+  use_issues_button: true
+  use_download_button: true
   home_page_in_navbar: true
+  # The code is MIT-licensed (LICENSE); the book's text and figures are CC BY 4.0.
+  extra_footer: |
+    <p>Code: MIT licence. Text and figures: <a href="https://creativecommons.org/licenses/by/4.0/">CC BY 4.0</a>.</p>
 
 latex:
   latex_documents:
     targetname: railride.tex
 
 sphinx:
+  local_extensions:
+    repository_buttons: tools
   config:
     nb_execution_raise_on_error: true
     nb_execution_show_tb: true
