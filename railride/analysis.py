@@ -44,6 +44,12 @@ class Minima:
     prominence : ndarray, shape (m,)
         Depth of each minimum below the lower of its two bounding maxima, in
         decades of ``y`` (``log=True``) or in units of ``y`` (``log=False``).
+
+    Examples
+    --------
+    >>> m = local_minima([0.0, 1.0, 2.0, 3.0, 4.0], [3.0, 1.0, 2.0, 0.5, 4.0])
+    >>> len(m), m.index.tolist(), m.value.tolist()
+    (2, [1, 3], [1.0, 0.5])
     """
 
     x: NDArray[np.float64]
@@ -59,7 +65,28 @@ class Minima:
 class FilterMatch:
     """A curve minimum and the predicted filtering velocity nearest to it.
 
-    ``distance_kmh = speed_kmh − predicted_kmh``.
+    Attributes
+    ----------
+    speed_kmh : float
+        Speed of the observed minimum [km/h].
+    predicted_kmh : float
+        The nearest filtering velocity [km/h].
+    equation : int
+        Its equation (28–31, see :class:`~railride.geometric.FilterFamily`).
+    n : int
+        Its order ``n``.
+    f_hz : float
+        The frequency it was computed at [Hz].
+    distance_kmh : float
+        ``speed_kmh − predicted_kmh`` [km/h].
+
+    Examples
+    --------
+    >>> import railride as rr
+    >>> fams = rr.filtering_velocities(rr.PAPER_VEHICLE, 1.17)
+    >>> m = match_filtering_velocities([82.0], fams)[0]
+    >>> m.equation, m.n, round(m.predicted_kmh, 1), round(m.distance_kmh, 1)
+    (31, 1, 80.0, 2.0)
     """
 
     speed_kmh: float
@@ -114,6 +141,16 @@ def local_minima(x: ArrayLike, y: ArrayLike, *, min_prominence: float = 0.0, log
         If the arrays are not one-dimensional of equal length ``>= 3``, ``x``
         is not strictly increasing, a value is not finite, ``y`` is not
         positive while ``log`` is true, or ``min_prominence`` is negative.
+
+    Examples
+    --------
+    A parabola sampled off its vertex: the refined location is the vertex.
+
+    >>> import numpy as np
+    >>> x = np.linspace(0.0, 1.0, 11)
+    >>> m = local_minima(x, 1.0 + (x - 0.43) ** 2)
+    >>> m.index.tolist(), round(float(m.x[0]), 6)
+    ([4], 0.43)
     """
     xa = np.asarray(x, dtype=float)
     ya = np.asarray(y, dtype=float)
@@ -162,6 +199,13 @@ def match_filtering_velocities(speeds_kmh: ArrayLike, families: Sequence[FilterF
     ValueError
         If ``families`` is empty or holds no velocity, an entry is not a
         ``FilterFamily``, or a speed is not finite and > 0.
+
+    Examples
+    --------
+    >>> import railride as rr
+    >>> fams = rr.filtering_velocities(rr.PAPER_VEHICLE, 8.0)
+    >>> [(m.equation, m.n, round(m.predicted_kmh, 1)) for m in match_filtering_velocities([150.0, 98.0], fams)]
+    [(28, 0, 147.5), (30, 5, 99.5)]
     """
     sp = positive_array("speeds_kmh", speeds_kmh, "km/h").ravel()
     fams = list(families)

@@ -29,16 +29,31 @@ __all__ = [
 
 
 class Beam(Protocol):
-    """What the beam functions read of a vehicle: the carbody as a uniform beam (a ``Vehicle`` is one)."""
+    """What the beam functions read of a vehicle: the carbody as a uniform beam (a ``Vehicle`` is one).
+
+    Any object with these three read-only attributes will do.
+
+    Attributes
+    ----------
+    carbody_length : float
+        Beam length ``L_c`` [m].
+    mass_per_length : float
+        Mass per unit length ``rho_c`` [kg/m].
+    bending_stiffness : float
+        Flexural rigidity ``EI`` [N m²].
+    """
 
     @property
-    def carbody_length(self) -> float: ...  # L_c [m]
+    def carbody_length(self) -> float:
+        """Beam length ``L_c`` [m]."""
 
     @property
-    def mass_per_length(self) -> float: ...  # rho_c [kg/m]
+    def mass_per_length(self) -> float:
+        """Mass per unit length ``rho_c`` [kg/m]."""
 
     @property
-    def bending_stiffness(self) -> float: ...  # EI [N m^2]
+    def bending_stiffness(self) -> float:
+        """Flexural rigidity ``EI`` [N m²]."""
 
 
 @cache
@@ -47,6 +62,19 @@ def first_free_free_root() -> float:
 
     Solved as ``cos(x) - 1/cosh(x) = 0`` (the same roots, better scaled) by
     Brent's method on the bracket ``[3π/2, 2π]``, where the function changes sign.
+    The result is cached.
+
+    Returns
+    -------
+    float
+        ``beta L`` (about 4.7300), dimensionless.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> bl = first_free_free_root()
+    >>> round(bl, 4), bool(abs(np.cos(bl) * np.cosh(bl) - 1) < 1e-10)
+    (4.73, True)
     """
     return float(brentq(lambda x: np.cos(x) - 1.0 / np.cosh(x), 1.5 * np.pi, 2.0 * np.pi, xtol=1e-14))
 
@@ -65,6 +93,24 @@ def mode_shape(vehicle: Beam, x: ArrayLike) -> NDArray[np.float64]:
 
     Normalised as printed in the paper: ``X_c(0) = X_c(L) ≈ -2.04``, so that
     ``(1/L) ∫ X_c² dx ≈ 1.036`` (see :func:`modal_mass`).
+
+    Parameters
+    ----------
+    vehicle : Beam
+        Supplies ``L_c`` (a :class:`~railride.Vehicle` will do).
+    x : array_like
+        Positions along the carbody [m], ``0`` at the rear end, ``L_c`` at the front.
+
+    Returns
+    -------
+    ndarray
+        ``X_c(x)`` (dimensionless), same shape as ``x``.
+
+    Examples
+    --------
+    >>> import railride as rr
+    >>> mode_shape(rr.PAPER_VEHICLE, [0.0, 13.0, 26.0]).round(3)  # ends and centre of the 26 m carbody
+    array([-2.036,  1.237, -2.036])
     """
     x = np.asarray(x, dtype=float)
     beta = _beta(vehicle)
@@ -74,7 +120,26 @@ def mode_shape(vehicle: Beam, x: ArrayLike) -> NDArray[np.float64]:
 
 
 def mode_slope(vehicle: Beam, x: ArrayLike) -> NDArray[np.float64]:
-    """Slope ``dX_c/dx`` of the bending mode (analytic derivative of eq. 8) [1/m]."""
+    """Slope ``dX_c/dx`` of the bending mode (analytic derivative of eq. 8) [1/m].
+
+    Parameters
+    ----------
+    vehicle : Beam
+        Supplies ``L_c`` (a :class:`~railride.Vehicle` will do).
+    x : array_like
+        Positions along the carbody [m] from the rear end.
+
+    Returns
+    -------
+    ndarray
+        ``dX_c/dx`` at ``x`` [1/m], same shape as ``x``.
+
+    Examples
+    --------
+    >>> import railride as rr
+    >>> mode_slope(rr.PAPER_VEHICLE, [0.0, 13.0, 26.0]).round(3) + 0.0  # flat at the centre (symmetric mode)
+    array([ 0.364,  0.   , -0.364])
+    """
     x = np.asarray(x, dtype=float)
     beta = _beta(vehicle)
     r = _shape_ratio(beta * vehicle.carbody_length)
@@ -83,7 +148,27 @@ def mode_slope(vehicle: Beam, x: ArrayLike) -> NDArray[np.float64]:
 
 
 def modal_mass(vehicle: Beam, n_points: int = 2001) -> float:
-    """Modal mass ``m_mc = rho_c ∫_0^L X_c(x)² dx`` [kg] (Simpson's rule on ``n_points``)."""
+    """Modal mass ``m_mc = rho_c ∫_0^L X_c(x)² dx`` of the bending mode (eqs. 8, 12).
+
+    Parameters
+    ----------
+    vehicle : Beam
+        Supplies ``L_c`` and ``rho_c``.
+    n_points : int
+        Number of equally spaced nodes of Simpson's rule on ``[0, L_c]``.
+
+    Returns
+    -------
+    float
+        ``m_mc`` [kg].
+
+    Examples
+    --------
+    >>> import railride as rr
+    >>> v = rr.PAPER_VEHICLE
+    >>> round(modal_mass(v) / v.carbody_mass, 4)  # (1/L) ∫ X_c² dx for the shape normalised as eq. (8)
+    1.0359
+    """
     from scipy.integrate import simpson
 
     x = np.linspace(0.0, vehicle.carbody_length, n_points)
@@ -91,14 +176,59 @@ def modal_mass(vehicle: Beam, n_points: int = 2001) -> float:
 
 
 def bending_frequency(vehicle: Beam) -> float:
-    """Free–free first bending frequency ``f_c = (βL)² / (2π L²) · sqrt(EI / rho_c)`` [Hz] (eq. 9)."""
+    """Free–free first bending frequency ``f_c = (βL)² / (2π L²) · sqrt(EI / rho_c)`` (eq. 9).
+
+    This is the beam alone; on its suspension the carbody bends at a slightly
+    higher frequency (:func:`railride.natural_frequencies`).
+
+    Parameters
+    ----------
+    vehicle : Beam
+        Supplies ``L_c``, ``rho_c`` and ``EI``.
+
+    Returns
+    -------
+    float
+        ``f_c`` [Hz].
+
+    Examples
+    --------
+    >>> import railride as rr
+    >>> round(bending_frequency(rr.PAPER_VEHICLE), 2)  # Table 1's EI: the paper's 8 Hz
+    8.0
+    """
     bl = first_free_free_root()
     omega = bl**2 / vehicle.carbody_length**2 * np.sqrt(vehicle.bending_stiffness / vehicle.mass_per_length)
     return float(omega / (2 * np.pi))
 
 
 def bending_stiffness_for(vehicle: Beam, f_hz: float) -> float:
-    """Bending stiffness ``EI`` [N m²] that puts the free–free bending mode at ``f_hz`` (eq. 9 inverted)."""
+    """Bending stiffness ``EI`` that puts the free–free bending mode at ``f_hz`` (eq. 9 inverted).
+
+    Parameters
+    ----------
+    vehicle : Beam
+        Supplies ``L_c`` and ``rho_c`` (its own ``EI`` is not used).
+    f_hz : float
+        Target free–free bending frequency [Hz], finite and > 0.
+
+    Returns
+    -------
+    float
+        ``EI`` [N m²].
+
+    Raises
+    ------
+    ValueError
+        If ``f_hz`` is not a single finite number > 0.
+
+    Examples
+    --------
+    >>> import railride as rr
+    >>> ei = bending_stiffness_for(rr.PAPER_VEHICLE, 10.0)
+    >>> f"{ei:.3e}", round(bending_frequency(rr.PAPER_VEHICLE.replace(bending_stiffness=ei)), 6)
+    ('4.713e+09', 10.0)
+    """
     f = positive_scalar("bending frequency f_hz", f_hz, "Hz")
     bl = first_free_free_root()
     omega = 2 * np.pi * f

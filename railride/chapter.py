@@ -35,7 +35,23 @@ __all__ = [
 
 
 def setup() -> None:
-    """Apply the book's plotting style and show every table cell in full (no "..." truncation)."""
+    """Apply the book's plotting style and show every table cell in full (no "..." truncation).
+
+    Sets matplotlib's rcParams (:func:`railride.plotting.apply_house_style`) and
+    pandas' display options for the rest of the session; a chapter calls it once.
+
+    Examples
+    --------
+    Inside the two context managers the settings are undone afterwards:
+
+    >>> import matplotlib as mpl
+    >>> import pandas as pd
+    >>> with mpl.rc_context(), pd.option_context("display.max_colwidth", 50, "display.max_columns", 20,
+    ...                                          "display.width", 80):
+    ...     setup()
+    ...     pd.get_option("display.max_colwidth") is None, mpl.rcParams["axes.grid"]
+    (True, True)
+    """
     import pandas as pd
 
     apply_house_style()
@@ -79,6 +95,20 @@ def chapter_vehicle(vehicle_file: str | Path | None) -> Vehicle:
 def is_paper_vehicle(vehicle: Vehicle) -> bool:
     """Whether ``vehicle`` has exactly the parameters of Table 1 (with the library's bending damping).
 
+    Parameters
+    ----------
+    vehicle : Vehicle
+
+    Returns
+    -------
+    bool
+        True only if every field equals that of :data:`~railride.PAPER_VEHICLE`.
+
+    Raises
+    ------
+    TypeError
+        If ``vehicle`` is not a :class:`~railride.Vehicle`.
+
     Examples
     --------
     >>> is_paper_vehicle(PAPER_VEHICLE), is_paper_vehicle(PAPER_VEHICLE.replace(carbody_mass=40e3))
@@ -91,6 +121,20 @@ def is_paper_vehicle(vehicle: Vehicle) -> bool:
 
 def vehicle_changes(vehicle: Vehicle) -> dict[str, tuple[float, float]]:
     """Fields where ``vehicle`` differs from Table 1: name -> (this vehicle's value, Table 1's value).
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+
+    Returns
+    -------
+    dict of str to (float, float)
+        In field order; empty for the paper's vehicle.
+
+    Raises
+    ------
+    TypeError
+        If ``vehicle`` is not a :class:`~railride.Vehicle`.
 
     Examples
     --------
@@ -105,6 +149,20 @@ def vehicle_changes(vehicle: Vehicle) -> dict[str, tuple[float, float]]:
 
 def describe_vehicle(vehicle: Vehicle) -> str:
     """One sentence naming the vehicle a chapter runs, for its prose (glued as text).
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+
+    Returns
+    -------
+    str
+        Lower case, no final full stop; a changed field is listed with its Table 1 value.
+
+    Raises
+    ------
+    TypeError
+        If ``vehicle`` is not a :class:`~railride.Vehicle`.
 
     Examples
     --------
@@ -165,6 +223,8 @@ def glue_values(values: Mapping[str, Any], *, digits: int = 4) -> str:
 
     Examples
     --------
+    Skipped as a doctest: outside a Jupyter kernel myst-nb's ``glue`` prints each raw value.
+
     >>> print(glue_values({"f_bounce_hz": 1.1748, "n_points": 3}, digits=3))  # doctest: +SKIP
     f_bounce_hz = 1.17
     n_points = 3
@@ -208,6 +268,17 @@ def compare_with_paper(vehicle: Vehicle, *entry_ids: str) -> Any:
         For an unknown id.
     AssertionError
         For the paper's vehicle, if a value is no longer reproduced as recorded.
+    TypeError
+        If ``vehicle`` is not a :class:`~railride.Vehicle`.
+
+    Examples
+    --------
+    >>> compare_with_paper(PAPER_VEHICLE, "f_bounce")["verdict"].tolist()
+    ['reproduced (+0.4 %)']
+    >>> table = compare_with_paper(PAPER_VEHICLE.replace(carbody_mass=40e3), "f_bounce")
+    The paper's values do not apply: this chapter runs a vehicle other than the paper's: ...
+    >>> table["ours"].tolist()
+    ['1.083']
     """
     import pandas as pd
 

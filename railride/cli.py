@@ -112,7 +112,34 @@ def _parser() -> _Parser:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    """Run the command line; returns the exit status."""
+    """Run the command line ``railride {comfort,modes,filtering}`` and print its result.
+
+    Parameters
+    ----------
+    argv : sequence of str, optional
+        The arguments after the program name; ``None`` reads ``sys.argv[1:]``.
+
+    Returns
+    -------
+    int
+        The exit status, 0. A usage error or a refused value (``ValueError``)
+        instead prints one line ``railride: error: ...`` to stderr and exits
+        with status 2 (``SystemExit``); ``--help`` exits with status 0.
+
+    Examples
+    --------
+    >>> main(["filtering", "--frequency", "8", "--nmax", "2"])
+    Geometric filtering velocities at 8 Hz (km/h), n up to 2
+    eq. (28) bogie wheelbase, symmetrical and antisymmetrical bounce:
+      147.5, 49.2, 29.5
+    eq. (29) bogie wheelbase, symmetrical and antisymmetrical pitch:
+      73.7, 36.9
+    eq. (30) carbody wheelbase, symmetrical bounce and antisymmetrical pitch:
+      1094.4, 364.8, 218.9
+    eq. (31) carbody wheelbase, antisymmetrical bounce and symmetrical pitch:
+      547.2, 273.6
+    0
+    """
     parser = _parser()
     args = parser.parse_args(argv)
     try:

@@ -55,7 +55,35 @@ def _checked_bands(bands_hz: object) -> dict[str, tuple[float, float]]:
 def comfort_grid(
     bands_hz: dict[str, tuple[float, float]] = DEFAULT_BANDS_HZ, df_hz: float = 0.04
 ) -> NDArray[np.float64]:
-    """Frequency grid [Hz] spanning all bands, with every band edge a node and spacing at most ``df_hz``."""
+    """Frequency grid spanning all bands, with every band edge a node and spacing at most ``df_hz``.
+
+    Between consecutive band edges the grid is uniform, so the trapezoid rule
+    of :func:`comfort_index` integrates each band exactly to its edges.
+
+    Parameters
+    ----------
+    bands_hz : dict
+        ``{"C": (lo, hi), "B1": (lo, hi), "B2": (lo, hi)}`` [Hz], ``0 < lo < hi``.
+    df_hz : float
+        Largest spacing [Hz], > 0 and at most :data:`MAX_DF_HZ`.
+
+    Returns
+    -------
+    ndarray
+        Strictly increasing frequencies [Hz].
+
+    Raises
+    ------
+    ValueError
+        If ``df_hz`` is not a single finite number > 0 or exceeds :data:`MAX_DF_HZ`,
+        or ``bands_hz`` does not give a valid band for exactly the points C, B1, B2.
+
+    Examples
+    --------
+    >>> f = comfort_grid()
+    >>> float(f[0]), float(f[-1]), f.size, bool(10.0 in f)
+    (0.5, 20.0, 489, True)
+    """
     step = positive_scalar("df_hz", df_hz, "Hz")
     if step > MAX_DF_HZ:
         raise ValueError(f"df_hz must be at most {MAX_DF_HZ} Hz to resolve the response, got {step!r}")
@@ -68,7 +96,25 @@ def comfort_grid(
 
 @dataclass(frozen=True)
 class ComfortIndex:
-    """Partial comfort index N_MVZ at the three carbody points, for one speed or an array of speeds."""
+    """Partial comfort index N_MVZ at the three carbody points, for one speed or an array of speeds.
+
+    Attributes
+    ----------
+    speed_kmh : float or ndarray
+        Running speed(s) [km/h], as given.
+    C, B1, B2 : float or ndarray
+        N_MVZ at the carbody centre and above the front and rear bogies
+        (eqs. 26–27); arrays of the speed's shape for several speeds.
+    track : str
+        Track quality.
+
+    Examples
+    --------
+    >>> import railride as rr
+    >>> ci = rr.comfort_index(rr.PAPER_VEHICLE, 250.0)
+    >>> round(ci.C, 2), round(ci.B1, 2), round(ci.B2, 2), ci.track
+    (1.92, 1.86, 2.02, 'low')
+    """
 
     speed_kmh: float | NDArray[np.float64]
     C: float | NDArray[np.float64]
@@ -77,7 +123,20 @@ class ComfortIndex:
     track: str = field(default="low")
 
     def as_dict(self) -> dict[str, float | list[float]]:
-        """``{"C": …, "B1": …, "B2": …}`` with plain Python numbers (for JSON)."""
+        """``{"C": …, "B1": …, "B2": …}`` with plain Python numbers (for JSON).
+
+        Returns
+        -------
+        dict of str to float or list of float
+            A float per point for one speed, a (nested) list for an array of speeds.
+
+        Examples
+        --------
+        >>> import railride as rr
+        >>> ci = rr.comfort_index(rr.PAPER_VEHICLE, [200.0, 300.0])
+        >>> {k: [round(x, 2) for x in v] for k, v in ci.as_dict().items()}
+        {'C': [0.84, 1.93], 'B1': [1.4, 1.94], 'B2': [1.46, 2.44]}
+        """
         return {k: np.asarray(getattr(self, k)).tolist() for k in POINTS}
 
 
@@ -110,6 +169,34 @@ def comfort_index(
         Grid spacing when ``model`` is a vehicle.
     weighting : WeightingConstants
         Constants of ``W_ab``.
+
+    Returns
+    -------
+    ComfortIndex
+        N_MVZ at C, B1 and B2; floats for one speed, arrays of the speed's shape otherwise.
+
+    Raises
+    ------
+    ValueError
+        If ``bands_hz`` is not a valid band for each of C, B1, B2; ``weighting``
+        is not a :class:`~railride.WeightingConstants`; ``model`` is neither a
+        vehicle nor a transfer; the vehicle has no damping at all (unbounded
+        response); the grid (``df_hz`` or the transfer's) is coarser than
+        :data:`MAX_DF_HZ` or does not hold the band edges; for an unknown
+        ``track`` or a speed that is not finite and > 0.
+
+    Examples
+    --------
+    >>> import railride as rr
+    >>> ci = comfort_index(rr.PAPER_VEHICLE, 250.0, "low")
+    >>> print(f"C {ci.C:.2f}, B1 {ci.B1:.2f}, B2 {ci.B2:.2f}")
+    C 1.92, B1 1.86, B2 2.02
+
+    A transfer solved once serves many speeds:
+
+    >>> t = rr.point_transfer(rr.PAPER_VEHICLE, comfort_grid())
+    >>> comfort_index(t, [200.0, 300.0]).C.round(2)
+    array([0.84, 1.93])
     """
     bands_hz = _checked_bands(bands_hz)
     if not isinstance(weighting, WeightingConstants):
@@ -143,7 +230,28 @@ COMFORT_SCALE = (
 
 
 def comfort_category(n_mv: float) -> str:
-    """Comfort class of Table 2 for an index value (``ValueError`` if negative or not finite)."""
+    """Comfort class of Table 2 for an index value (see :data:`COMFORT_SCALE`).
+
+    Parameters
+    ----------
+    n_mv : float
+        A comfort index N_MV (or N_MVZ), finite and >= 0.
+
+    Returns
+    -------
+    str
+        The class; a value on a bound belongs to the class above it.
+
+    Raises
+    ------
+    ValueError
+        If ``n_mv`` is negative or not finite.
+
+    Examples
+    --------
+    >>> comfort_category(0.8), comfort_category(1.92), comfort_category(2.0)
+    ('very comfortable', 'comfortable', 'medium')
+    """
     value = float(n_mv)
     if not np.isfinite(value) or value < 0:
         raise ValueError(f"comfort index must be finite and >= 0, got {n_mv!r}")

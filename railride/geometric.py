@@ -35,6 +35,28 @@ class FilterFamily:
     """Filtering velocities of one equation at one frequency.
 
     ``speed_kmh[i]`` belongs to ``n[i]``; the velocities decrease with ``n``.
+
+    Attributes
+    ----------
+    equation : int
+        Paper equation number, 28 to 31.
+    wheelbase : str
+        ``"bogie"`` (``2 a_b``) or ``"carbody"`` (``2 a_c``).
+    motions : str
+        The motions this family filters, in words.
+    f_hz : float
+        Excitation frequency [Hz].
+    n : ndarray of int
+        Order ``n`` of each velocity (from 0 for eqs. 28 and 30, from 1 for eqs. 29 and 31).
+    speed_kmh : ndarray
+        Filtering velocity for each ``n`` [km/h].
+
+    Examples
+    --------
+    >>> import railride as rr
+    >>> fam = rr.filtering_velocities(rr.PAPER_VEHICLE, 8.0, n_max=3)[0]
+    >>> fam.equation, fam.wheelbase, fam.n.tolist(), fam.speed_kmh.round(1).tolist()
+    (28, 'bogie', [0, 1, 2, 3], [147.5, 49.2, 29.5, 21.1])
     """
 
     equation: int
@@ -64,6 +86,28 @@ def filtering_velocities(vehicle: Vehicle, f_hz: float, n_max: int = 15) -> tupl
         Excitation frequency [Hz], > 0.
     n_max : int
         Largest ``n``; eqs. (28), (30) use ``n = 0 … n_max``, eqs. (29), (31) ``n = 1 … n_max``.
+
+    Returns
+    -------
+    tuple of FilterFamily
+        The families of eqs. (28), (29), (30), (31), in this order.
+
+    Raises
+    ------
+    ValueError
+        If ``f_hz`` is not a single finite number > 0, ``n_max`` is not a whole
+        number from 1 to :data:`N_MAX_LIMIT` (a bool is refused), or ``f_hz`` is
+        so large that a velocity overflows.
+
+    Examples
+    --------
+    >>> import railride as rr
+    >>> for fam in filtering_velocities(rr.PAPER_VEHICLE, 1.17, n_max=2):
+    ...     print(fam.equation, fam.wheelbase, fam.speed_kmh.round(1))
+    28 bogie [21.6  7.2  4.3]
+    29 bogie [10.8  5.4]
+    30 carbody [160.1  53.4  32. ]
+    31 carbody [80. 40.]
     """
     f = positive_scalar("f_hz", f_hz, "Hz")
     if isinstance(n_max, bool) or not isinstance(n_max, (int, np.integer)) or not 1 <= n_max <= N_MAX_LIMIT:

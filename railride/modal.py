@@ -33,7 +33,15 @@ class Mode:
     damping_ratio : float
         ``−Re(lambda) / |lambda|``.
     shape : ndarray of complex, shape (7,)
-        Displacement part of the eigenvector, largest entry scaled to 1.
+        Displacement part of the eigenvector, largest entry scaled to 1
+        (coordinates in the order of :data:`railride.DOF_NAMES`).
+
+    Examples
+    --------
+    >>> import railride as rr
+    >>> m = rr.modes(rr.PAPER_VEHICLE)[0]
+    >>> m.name, round(m.frequency_hz, 3), round(m.damping_ratio, 3)
+    ('carbody bounce', 1.175, 0.09)
     """
 
     name: str
@@ -83,6 +91,28 @@ def modes(vehicle: Vehicle) -> tuple[Mode, ...]:
     per bogie motion (an optimal assignment); of the two bogie modes of a kind,
     the one whose front and rear bogies move more nearly together is "in phase",
     the other "anti-phase", so the seven names are always distinct.
+
+    The eigenvalues ``lambda`` are those of the first-order form of eq. (17)
+    without input. An overdamped mode (two real eigenvalues) is reported with
+    ``omega_n = sqrt(lambda_1 lambda_2)`` and a damping ratio >= 1.
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+
+    Returns
+    -------
+    tuple of Mode
+        Seven modes in increasing natural frequency.
+
+    Examples
+    --------
+    >>> import railride as rr
+    >>> for m in rr.modes(rr.PAPER_VEHICLE)[:3]:
+    ...     print(f"{m.name:24s} {m.frequency_hz:6.3f} Hz  zeta = {m.damping_ratio:.3f}")
+    carbody bounce            1.175 Hz  zeta = 0.090
+    carbody pitch             1.532 Hz  zeta = 0.114
+    bogie bounce, anti-phase  6.690 Hz  zeta = 0.334
     """
     s = system_matrices(vehicle)
     n = 7
@@ -118,5 +148,22 @@ def modes(vehicle: Vehicle) -> tuple[Mode, ...]:
 
 
 def natural_frequencies(vehicle: Vehicle) -> dict[str, float]:
-    """Mode name → natural frequency [Hz], e.g. ``{"carbody bounce": 1.17, …}``."""
+    """Mode name → undamped natural frequency, from :func:`modes`.
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+
+    Returns
+    -------
+    dict of str to float
+        Natural frequency [Hz] by mode name, in increasing frequency.
+
+    Examples
+    --------
+    >>> import railride as rr
+    >>> fn = natural_frequencies(rr.PAPER_VEHICLE)
+    >>> round(fn["carbody bounce"], 3), round(fn["carbody pitch"], 3), round(fn["carbody bending"], 3)
+    (1.175, 1.532, 8.088)
+    """
     return {m.name: m.frequency_hz for m in modes(vehicle)}

@@ -52,8 +52,28 @@ DOF_NAMES = ("z_c", "theta_c", "T_c", "z_b1", "theta_b1", "z_b2", "theta_b2")
 class SystemMatrices:
     """Matrices of eq. (17): ``M p'' + C p' + K p = P z_w' + R z_w``.
 
-    ``M``, ``C``, ``K`` are 7×7; ``P`` (velocity input) and ``R`` (displacement
-    input) are 7×4, one column per wheelset.
+    Rows and columns of the 7×7 matrices follow :data:`DOF_NAMES`; the four
+    columns of ``P`` and ``R`` are wheelsets 1–4, front to rear.
+
+    Attributes
+    ----------
+    M : ndarray, shape (7, 7)
+        Mass matrix (diagonal; the bending entry is the modal mass ``m_mc``).
+    C : ndarray, shape (7, 7)
+        Damping matrix, symmetric.
+    K : ndarray, shape (7, 7)
+        Stiffness matrix, symmetric positive definite.
+    P : ndarray, shape (7, 4)
+        Input matrix of the track velocity ``z_w'`` (primary dampers).
+    R : ndarray, shape (7, 4)
+        Input matrix of the track level ``z_w`` (primary springs).
+
+    Examples
+    --------
+    >>> import railride as rr
+    >>> s = rr.system_matrices(rr.PAPER_VEHICLE)
+    >>> s.M.shape, s.R.shape
+    ((7, 7), (7, 4))
     """
 
     M: NDArray[np.float64]
@@ -82,6 +102,16 @@ def system_matrices(vehicle: Vehicle) -> SystemMatrices:
     -------
     SystemMatrices
         ``K`` and ``C`` symmetric; ``K`` positive definite.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import railride as rr
+    >>> s = system_matrices(rr.PAPER_VEHICLE)
+    >>> bool(np.allclose(s.K, s.K.T)), bool(np.all(np.linalg.eigvalsh(s.K) > 0))
+    (True, True)
+    >>> s.M[0, 0] == rr.PAPER_VEHICLE.carbody_mass
+    np.True_
     """
     v = vehicle
     m_mc, k_mc, c_mc = _bending_constants(v)
@@ -125,7 +155,27 @@ def system_matrices(vehicle: Vehicle) -> SystemMatrices:
 def point_output_vectors(vehicle: Vehicle) -> NDArray[np.float64]:
     """Rows map ``p`` to the vertical displacement of the carbody at C, B1, B2 (eqs. 22–23).
 
-    ``w_c(x) = z_c + (x − L_c/2) theta_c + X_c(x) T_c`` at ``x = L_c/2, l_1, l_2``.
+    ``w_c(x) = z_c + (x − L_c/2) theta_c + X_c(x) T_c`` at ``x = L_c/2, l_1, l_2``
+    (eqs. 5, 7).
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+        Supplies ``L_c``, the support positions ``l_1, l_2`` and the mode shape.
+
+    Returns
+    -------
+    ndarray, shape (3, 7)
+        Row ``k`` gives ``w_c`` at point C, B1, B2 as a linear form in the
+        coordinates of :data:`DOF_NAMES`; only the carbody columns are non-zero.
+
+    Examples
+    --------
+    >>> import railride as rr
+    >>> point_output_vectors(rr.PAPER_VEHICLE)[:, :3].round(3)  # columns z_c, theta_c, T_c
+    array([[ 1.   ,  0.   ,  1.237],
+           [ 1.   ,  9.5  , -0.774],
+           [ 1.   , -9.5  , -0.774]])
     """
     x = np.array([vehicle.carbody_length / 2, *vehicle.support_positions])
     out = np.zeros((3, 7))

@@ -82,6 +82,11 @@ def resonance_frequencies(vehicle: Vehicle) -> dict[str, float]:
     dict
         ``{"bounce": f, "pitch": f, "bending": f}`` in Hz.
 
+    Raises
+    ------
+    TypeError
+        If ``vehicle`` is not a :class:`~railride.Vehicle`.
+
     Examples
     --------
     >>> resonance_frequencies(PAPER_VEHICLE)
@@ -99,7 +104,24 @@ def resonance_frequencies(vehicle: Vehicle) -> dict[str, float]:
 
 @dataclass(frozen=True)
 class Erratum:
-    """One departure from the printed paper: where, what was printed, what is used, and why."""
+    """One departure from the printed paper: where, what was printed, what is used, and why.
+
+    Attributes
+    ----------
+    location : str
+        Where in the paper, e.g. ``"eq. (11)"``.
+    printed : str
+        What the paper prints there.
+    implemented : str
+        What the library uses instead.
+    evidence : str
+        Why: the inconsistency and what settles it.
+
+    Examples
+    --------
+    >>> ERRATA[0].location
+    'eq. (11)'
+    """
 
     location: str
     printed: str
@@ -117,7 +139,37 @@ ERRATA: tuple[Erratum, ...] = tuple(Erratum(**entry) for entry in _data("errata.
 
 @dataclass(frozen=True)
 class Published:
-    """One number the paper states (an entry of ``data/published.toml``)."""
+    """One number the paper states (an entry of ``data/published.toml``).
+
+    Attributes
+    ----------
+    id : str
+        Key of the entry, e.g. ``"f_bounce"`` (see :func:`reproduce`).
+    quantity : str
+        What the number is, in words.
+    value : float
+        The published number, in ``unit``.
+    unit : str
+        Its unit (``""`` for a fraction).
+    where : str
+        Where the paper states it.
+    comparison : {"value", "upper_bound", "majority"}
+        How ours is judged (see :func:`compare`).
+    rel_tol : float
+        Relative tolerance of that judgement.
+    reason : str
+        For an entry that does not reproduce tightly: why, in words.
+    known_deviation : float or None
+        The relative deviation ``ours / value − 1`` measured and explained in ``reason``.
+    assumes : str
+        A modelling choice of the library, not in the paper, that the value depends on.
+
+    Examples
+    --------
+    >>> e = published_values()[0]
+    >>> e.id, e.value, e.unit, e.comparison
+    ('f_bounce', 1.17, 'Hz', 'value')
+    """
 
     id: str
     quantity: str
@@ -133,7 +185,17 @@ class Published:
 
 @cache
 def published_values() -> tuple[Published, ...]:
-    """All entries of ``data/published.toml``, in file order."""
+    """All entries of ``data/published.toml``, in file order (read once, then cached).
+
+    Returns
+    -------
+    tuple of Published
+
+    Examples
+    --------
+    >>> [e.id for e in published_values()][:3]
+    ['f_bounce', 'f_pitch', 'f_bending_beam']
+    """
     return tuple(Published(**entry) for entry in _data("published.toml")["value"])
 
 
@@ -180,7 +242,30 @@ _REPRODUCE: dict[str, Callable[[Vehicle], float]] = {
 
 
 def reproduce(entry_id: str, vehicle: Vehicle = PAPER_VEHICLE) -> float:
-    """Our value of the published quantity ``entry_id``, computed from the library."""
+    """Our value of the published quantity ``entry_id``, computed from the library.
+
+    Parameters
+    ----------
+    entry_id : str
+        The ``id`` of an entry of :func:`published_values`.
+    vehicle : Vehicle
+        The vehicle to compute for (the paper's values apply to Table 1's only).
+
+    Returns
+    -------
+    float
+        In the entry's unit.
+
+    Raises
+    ------
+    ValueError
+        For an unknown ``entry_id``.
+
+    Examples
+    --------
+    >>> round(reproduce("f_bounce"), 3), round(reproduce("n_mv_C_250"), 2)
+    (1.175, 1.92)
+    """
     try:
         fn = _REPRODUCE[entry_id]
     except KeyError:
@@ -190,7 +275,27 @@ def reproduce(entry_id: str, vehicle: Vehicle = PAPER_VEHICLE) -> float:
 
 @dataclass(frozen=True)
 class Comparison:
-    """A published value, ours, the relative deviation and the verdict."""
+    """A published value, ours, the relative deviation and the verdict.
+
+    Attributes
+    ----------
+    entry : Published
+        The published value.
+    ours : float
+        Our value, in the entry's unit.
+    deviation : float
+        ``ours / entry.value − 1``.
+    passed : bool
+        Whether the entry's rule holds (what the tests assert).
+    verdict : str
+        The judgement in words, for the scorecard.
+
+    Examples
+    --------
+    >>> c = compare(published_values()[0], 1.1745)
+    >>> c.passed, round(c.deviation, 4), c.verdict
+    (True, 0.0038, 'reproduced (+0.4 %)')
+    """
 
     entry: Published
     ours: float
@@ -206,6 +311,28 @@ def compare(entry: Published, ours: float) -> Comparison:
     value (or under the bound), or, for an entry with a ``known_deviation``,
     still that far from it within ``rel_tol``. The verdict says in words what a
     reader needs: reproduced, a bound that holds, or a deviation and its size.
+
+    Parameters
+    ----------
+    entry : Published
+        The published value and its rule.
+    ours : float
+        Our value, in the entry's unit.
+
+    Returns
+    -------
+    Comparison
+
+    Raises
+    ------
+    ValueError
+        If the entry's ``comparison`` is not ``"value"``, ``"upper_bound"`` or ``"majority"``.
+
+    Examples
+    --------
+    >>> f_bounce = published_values()[0]
+    >>> compare(f_bounce, 1.3).verdict
+    'NOT as recorded (+11.1 %)'
     """
     if entry.comparison not in ("value", "upper_bound", "majority"):
         raise ValueError(f"unknown comparison {entry.comparison!r} in entry {entry.id!r}")
@@ -231,7 +358,24 @@ def compare(entry: Published, ours: float) -> Comparison:
 
 
 def scorecard(vehicle: Vehicle = PAPER_VEHICLE) -> list[Comparison]:
-    """Every published value compared with ours, in file order."""
+    """Every published value compared with ours, in file order.
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+        The vehicle to compute for; the verdicts mean something only for Table 1's
+        (see :func:`scorecard_columns` for other vehicles).
+
+    Returns
+    -------
+    list of Comparison
+
+    Examples
+    --------
+    >>> card = scorecard()
+    >>> len(card) == len(published_values()), all(c.passed for c in card)
+    (True, True)
+    """
     return [compare(e, reproduce(e.id, vehicle)) for e in published_values()]
 
 
@@ -239,6 +383,30 @@ def assert_reproduced(*entry_ids: str, vehicle: Vehicle = PAPER_VEHICLE) -> list
     """Compare the named entries and raise ``AssertionError`` listing every one outside its tolerance.
 
     The book's chapters call this, so a regression fails the notebook itself.
+
+    Parameters
+    ----------
+    *entry_ids : str
+        Ids of entries of :func:`published_values`.
+    vehicle : Vehicle
+        The vehicle to compute for.
+
+    Returns
+    -------
+    list of Comparison
+        One per id, in the order given (all passed).
+
+    Raises
+    ------
+    ValueError
+        For an unknown id.
+    AssertionError
+        If an entry's rule does not hold (the message lists each such entry).
+
+    Examples
+    --------
+    >>> [c.verdict for c in assert_reproduced("f_bounce", "f_pitch")]
+    ['reproduced (+0.4 %)', 'reproduced (+0.1 %)']
     """
     by_id = {e.id: e for e in published_values()}
     unknown = [i for i in entry_ids if i not in by_id]
@@ -301,6 +469,11 @@ def scorecard_columns(vehicle: Vehicle = PAPER_VEHICLE) -> dict[str, list[str]]:
 
 def errata_columns() -> dict[str, list[str]]:
     """:data:`ERRATA` as table columns ``location, printed, implemented, evidence``.
+
+    Returns
+    -------
+    dict of str to list of str
+        Four equal-length columns, one row per erratum.
 
     Examples
     --------

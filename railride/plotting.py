@@ -36,13 +36,35 @@ POINT_COLORS = {"C": "#1f5a99", "B1": "#c0392b", "B2": "#2e8b57"}
 
 
 def apply_house_style() -> None:
-    """Set the house style for the rest of the session (notebooks call this once)."""
+    """Set the house style (:data:`STYLE`) for the rest of the session (notebooks call this once).
+
+    Examples
+    --------
+    >>> import matplotlib as mpl
+    >>> with mpl.rc_context():  # undone at the end of the block
+    ...     apply_house_style()
+    ...     mpl.rcParams["axes.spines.top"], mpl.rcParams["figure.facecolor"]
+    (False, 'white')
+    """
     mpl.rcParams.update(STYLE)
 
 
 @contextmanager
 def house_style() -> Iterator[None]:
-    """The house style inside a ``with`` block only."""
+    """The house style inside a ``with`` block only.
+
+    Yields
+    ------
+    None
+        The style (:data:`STYLE`) holds until the block ends; the previous rcParams return after it.
+
+    Examples
+    --------
+    >>> import matplotlib as mpl
+    >>> with house_style():
+    ...     mpl.rcParams["figure.figsize"]
+    [7.0, 3.6]
+    """
     with mpl.rc_context(STYLE):
         yield
 
@@ -50,8 +72,28 @@ def house_style() -> Iterator[None]:
 def paper_figure(number: int | str, nrows: int = 1, ncols: int = 1, **kwargs):
     """A new figure tagged with the paper's figure number (``fig.railride_paper_figure``).
 
-    Returns ``(fig, axes)`` like :func:`matplotlib.pyplot.subplots`, with a
-    constrained layout.
+    Parameters
+    ----------
+    number : int or str
+        The paper's figure number (stored as a string).
+    nrows, ncols : int
+        Grid of axes, as for :func:`matplotlib.pyplot.subplots`.
+    **kwargs
+        Passed on to :func:`matplotlib.pyplot.subplots` (not ``layout``, which is ``"constrained"``).
+
+    Returns
+    -------
+    fig : matplotlib.figure.Figure
+    axes : matplotlib.axes.Axes or ndarray of Axes
+        As :func:`matplotlib.pyplot.subplots` returns them.
+
+    Examples
+    --------
+    >>> import matplotlib.pyplot as plt
+    >>> fig, axes = paper_figure(12, ncols=3)
+    >>> fig.railride_paper_figure, axes.shape
+    ('12', (3,))
+    >>> plt.close(fig)
     """
     fig, axes = plt.subplots(nrows, ncols, layout="constrained", **kwargs)
     fig.railride_paper_figure = str(number)

@@ -93,6 +93,8 @@ def reproduce_all(out_dir: str | Path, vehicle: Vehicle = PAPER_VEHICLE, *, prog
 
     Examples
     --------
+    Skipped as a doctest: it writes every figure and table, which takes several seconds.
+
     >>> import tempfile
     >>> files = reproduce_all(tempfile.mkdtemp(), progress=False)  # doctest: +SKIP
     >>> sorted(p.name for p in files)[:3]  # doctest: +SKIP

@@ -36,6 +36,13 @@ class ComfortSweep:
         Track quality.
     n_mv : ndarray, shape (n, 3)
         N_MVZ at C, B1, B2 (columns in the order of :data:`railride.POINTS`).
+
+    Examples
+    --------
+    >>> import railride as rr
+    >>> s = comfort_sweep(rr.PAPER_VEHICLE, "bending_damping_ratio", [0.01, 0.02, 0.03])
+    >>> s.field, s.values.tolist(), s.n_mv.shape
+    ('bending_damping_ratio', [0.01, 0.02, 0.03], (3, 3))
     """
 
     field: str
@@ -45,7 +52,20 @@ class ComfortSweep:
     n_mv: NDArray[np.float64]
 
     def columns(self) -> dict[str, NDArray[np.float64]]:
-        """``{field: values, "N_MV_C": …, "N_MV_B1": …, "N_MV_B2": …}`` (for a table or a CSV file)."""
+        """``{field: values, "N_MV_C": …, "N_MV_B1": …, "N_MV_B2": …}`` (for a table or a CSV file).
+
+        Returns
+        -------
+        dict of str to ndarray
+            Four equal-length columns.
+
+        Examples
+        --------
+        >>> import railride as rr
+        >>> s = comfort_sweep(rr.PAPER_VEHICLE, "bending_damping_ratio", [0.01, 0.03])
+        >>> list(s.columns())
+        ['bending_damping_ratio', 'N_MV_C', 'N_MV_B1', 'N_MV_B2']
+        """
         return {self.field: self.values, **{f"N_MV_{p}": self.n_mv[:, k] for k, p in enumerate(POINTS)}}
 
 

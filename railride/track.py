@@ -27,7 +27,28 @@ TRACK_QUALITY = {"high": 4.032e-7, "low": 1.080e-6}
 
 
 def track_coefficient(track: str) -> float:
-    """Coefficient ``A`` [m rad] for a track quality name ("high" or "low")."""
+    """Coefficient ``A`` of eq. (2) for a track quality name.
+
+    Parameters
+    ----------
+    track : {"low", "high"}
+        Track quality (a key of :data:`TRACK_QUALITY`).
+
+    Returns
+    -------
+    float
+        ``A`` [m rad].
+
+    Raises
+    ------
+    ValueError
+        If ``track`` is not a key of :data:`TRACK_QUALITY`.
+
+    Examples
+    --------
+    >>> track_coefficient("low"), track_coefficient("high")
+    (1.08e-06, 4.032e-07)
+    """
     try:
         return TRACK_QUALITY[track]
     except (KeyError, TypeError):
@@ -36,22 +57,99 @@ def track_coefficient(track: str) -> float:
 
 
 def spatial_psd(wavenumber: ArrayLike, track: str = "low") -> NDArray[np.float64]:
-    """Track PSD ``S(Omega)`` of eq. (2) [m² / (rad/m)] at wavenumbers ``Omega`` [rad/m]."""
+    """Track PSD ``S(Omega)`` of eq. (2) at wavenumbers ``Omega``.
+
+    Parameters
+    ----------
+    wavenumber : array_like
+        Spatial angular frequency ``Omega`` [rad/m].
+    track : {"low", "high"}
+        Track quality.
+
+    Returns
+    -------
+    ndarray
+        ``S(Omega)`` [m² / (rad/m)], same shape as ``wavenumber``.
+
+    Raises
+    ------
+    ValueError
+        For an unknown ``track``.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> s = spatial_psd([0.1, 1.0])
+    >>> bool(s[0] > s[1])  # the irregularity falls off with the wavenumber
+    True
+    >>> bool(np.isclose(spatial_psd(0.1, "high") / spatial_psd(0.1, "low"), 4.032 / 10.80))
+    True
+    """
     a = track_coefficient(track)
     om = np.asarray(wavenumber, dtype=float)
     return a * OMEGA_C**2 / ((om**2 + OMEGA_R**2) * (om**2 + OMEGA_C**2))
 
 
 def temporal_psd(omega: NDArray[np.float64], speed: NDArray[np.float64], a: float) -> NDArray[np.float64]:
-    """``G(omega, V)`` of eq. (3) in SI (omega in rad/s, speed in m/s), broadcasting the two."""
+    """``G(omega, V) = S(omega / V) / V`` of eq. (3) in SI, broadcasting speed against frequency.
+
+    No input is checked: this is the kernel behind :func:`track_psd`, which
+    validates and converts its inputs.
+
+    Parameters
+    ----------
+    omega : ndarray
+        Angular frequencies [rad/s].
+    speed : ndarray
+        Speeds [m/s] (any shape).
+    a : float
+        Track coefficient ``A`` [m rad] (see :func:`track_coefficient`).
+
+    Returns
+    -------
+    ndarray
+        ``G`` [m² / (rad/s)] of shape ``speed.shape + omega.shape``.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> omega, v = np.array([2 * np.pi]), np.array(250 / 3.6)
+    >>> g = temporal_psd(omega, v, track_coefficient("low"))
+    >>> bool(np.allclose(g, spatial_psd(omega / v) / v))
+    True
+    """
     v = np.asarray(speed)[..., None]
     return a * OMEGA_C**2 * v**3 / ((omega**2 + (v * OMEGA_C) ** 2) * (omega**2 + (v * OMEGA_R) ** 2))
 
 
 def track_psd(f_hz: ArrayLike, speed_kmh: ArrayLike, track: str = "low") -> NDArray[np.float64]:
-    """Track PSD ``G(omega)`` of eq. (3) [m² / (rad/s)] seen at ``speed_kmh``, at ``omega = 2π f_hz``.
+    """Track PSD ``G(omega)`` of eq. (3) seen at ``speed_kmh``, at ``omega = 2π f_hz``.
 
-    Returns an array of shape ``speed.shape + f.shape``.
+    Parameters
+    ----------
+    f_hz : array_like
+        Frequencies [Hz], finite and > 0.
+    speed_kmh : array_like
+        Running speeds [km/h], finite and > 0.
+    track : {"low", "high"}
+        Track quality.
+
+    Returns
+    -------
+    ndarray
+        ``G`` [m² / (rad/s)] of shape ``speed.shape + f.shape``.
+
+    Raises
+    ------
+    ValueError
+        For an unknown ``track``, or a frequency or speed that is not finite and > 0.
+
+    Examples
+    --------
+    >>> track_psd([1.0, 2.0, 4.0], [100.0, 200.0]).shape
+    (2, 3)
+    >>> print(f"{track_psd(1.0, 250.0)[0]:.3e}")
+    1.785e-06
     """
     a = track_coefficient(track)
     f = positive_array("f_hz", f_hz, "Hz")

@@ -76,7 +76,66 @@ class Vehicle:
     Every value is in SI units; see the module docstring for the symbols.
     Construction validates every field and raises ``ValueError`` naming the
     field and the rule it breaks. Derive variants with :meth:`replace` or
-    :meth:`with_bending_frequency`.
+    :meth:`with_bending_frequency`. The secondary and primary suspension
+    values are the totals per bogie and per wheelset (both sides of the
+    vehicle), as Table 1 states them.
+
+    Attributes
+    ----------
+    carbody_mass : float
+        ``m_c`` [kg].
+    carbody_length : float
+        ``L_c`` [m].
+    carbody_inertia : float
+        Pitch moment of inertia ``J_c`` [kg m²].
+    bending_stiffness : float
+        Flexural rigidity ``EI`` of the carbody beam [N m²].
+    bending_damping_ratio : float
+        Modal damping ratio ``zeta_c`` of the first bending mode, ``0 <= zeta_c < 1``
+        (not in the paper; see the module docstring).
+    bogie_mass : float
+        ``m_b`` [kg].
+    bogie_inertia : float
+        Bogie pitch moment of inertia ``J_b`` [kg m²].
+    carbody_wheelbase : float
+        Distance between the bogie pivots ``2 a_c`` [m], shorter than ``L_c``.
+    bogie_wheelbase : float
+        Distance between the wheelsets of a bogie ``2 a_b`` [m], shorter than ``2 a_c``.
+    h_carbody : float
+        Height ``h_c`` of the longitudinal secondary suspension below the carbody's neutral axis [m].
+    h_bogie : float
+        Height ``h_b`` of the longitudinal secondary suspension above the bogie's centre [m].
+    secondary_vertical_stiffness : float
+        ``2 k_zc`` [N/m] per bogie.
+    secondary_vertical_damping : float
+        ``2 c_zc`` [N s/m] per bogie.
+    secondary_longitudinal_stiffness : float
+        ``2 k_xc`` [N/m] per bogie.
+    secondary_longitudinal_damping : float
+        ``2 c_xc`` [N s/m] per bogie.
+    primary_vertical_stiffness : float
+        ``2 k_zb`` [N/m] per wheelset.
+    primary_vertical_damping : float
+        ``2 c_zb`` [N s/m] per wheelset.
+
+    Raises
+    ------
+    ValueError
+        If a value is not a real number (a bool is refused) or not finite; if a
+        mass, inertia, length, wheelbase, stiffness or ``EI`` is not > 0 or a
+        damping, height or ``secondary_longitudinal_stiffness`` is negative; if
+        ``bending_damping_ratio >= 1``; if ``carbody_wheelbase >= carbody_length``
+        or ``bogie_wheelbase >= carbody_wheelbase``.
+
+    Examples
+    --------
+    >>> import railride as rr
+    >>> rr.PAPER_VEHICLE.carbody_mass, rr.PAPER_VEHICLE.a_c
+    (34000.0, 9.5)
+    >>> rr.PAPER_VEHICLE.replace(bogie_wheelbase=20.0)
+    Traceback (most recent call last):
+    ...
+    ValueError: bogie_wheelbase (2 a_b) must be shorter than carbody_wheelbase (2 a_c), ...
     """
 
     carbody_mass: float
@@ -130,44 +189,143 @@ class Vehicle:
     # -- derived geometry -------------------------------------------------
     @property
     def a_c(self) -> float:
-        """Half the carbody wheelbase, a_c [m]."""
+        """Half the carbody wheelbase, a_c [m].
+
+        Examples
+        --------
+        >>> import railride as rr
+        >>> rr.PAPER_VEHICLE.a_c
+        9.5
+        """
         return self.carbody_wheelbase / 2
 
     @property
     def a_b(self) -> float:
-        """Half the bogie wheelbase, a_b [m]."""
+        """Half the bogie wheelbase, a_b [m].
+
+        Examples
+        --------
+        >>> import railride as rr
+        >>> rr.PAPER_VEHICLE.a_b
+        1.28
+        """
         return self.bogie_wheelbase / 2
 
     @property
     def mass_per_length(self) -> float:
-        """Beam mass per unit length, rho_c = m_c / L_c [kg/m]."""
+        """Beam mass per unit length, rho_c = m_c / L_c [kg/m].
+
+        Examples
+        --------
+        >>> import railride as rr
+        >>> round(rr.PAPER_VEHICLE.mass_per_length, 1)
+        1307.7
+        """
         return self.carbody_mass / self.carbody_length
 
     @property
     def support_positions(self) -> tuple[float, float]:
-        """Carbody support points l_1, l_2 = L_c/2 ± a_c [m], measured from the rear end."""
+        """Carbody support points l_1, l_2 = L_c/2 ± a_c [m], measured from the rear end.
+
+        Examples
+        --------
+        >>> import railride as rr
+        >>> rr.PAPER_VEHICLE.support_positions  # front bogie (1), rear bogie (2)
+        (22.5, 3.5)
+        """
         half = self.carbody_length / 2
         return (half + self.a_c, half - self.a_c)
 
     @property
     def wheelset_offsets(self) -> tuple[float, float, float, float]:
-        """Longitudinal positions of wheelsets 1–4 ahead of the carbody centre [m] (eq. 1)."""
+        """Longitudinal positions of wheelsets 1–4 ahead of the carbody centre [m] (eq. 1).
+
+        ``a_c + a_b, a_c − a_b, −a_c + a_b, −a_c − a_b``, front to rear.
+
+        Examples
+        --------
+        >>> import railride as rr
+        >>> rr.PAPER_VEHICLE.wheelset_offsets
+        (10.78, 8.22, -8.22, -10.78)
+        """
         return wheelset_offsets(self.a_c, self.a_b)
 
     # -- variants ----------------------------------------------------------
     def replace(self, **changes: float) -> Vehicle:
-        """Return a copy with some fields changed (validated like the original)."""
+        """Return a copy with some fields changed (validated like the original).
+
+        Parameters
+        ----------
+        **changes : float
+            New values by field name (SI units).
+
+        Returns
+        -------
+        Vehicle
+            A new vehicle; this one is unchanged.
+
+        Raises
+        ------
+        ValueError
+            If a name is not a field, or a new value breaks a rule of :class:`Vehicle`.
+
+        Examples
+        --------
+        >>> import railride as rr
+        >>> rr.PAPER_VEHICLE.replace(carbody_mass=40e3).carbody_mass
+        40000.0
+        >>> rr.PAPER_VEHICLE.replace(mass=1.0)
+        Traceback (most recent call last):
+        ...
+        ValueError: unknown vehicle parameter(s): mass
+        """
         unknown = sorted(set(changes) - {f.name for f in fields(self)})
         if unknown:
             raise ValueError(f"unknown vehicle parameter(s): {', '.join(unknown)}")
         return dataclasses.replace(self, **changes)
 
     def with_bending_frequency(self, f_hz: float) -> Vehicle:
-        """Return a copy whose free–free bending frequency is ``f_hz`` (EI from eq. 9)."""
+        """Return a copy whose free–free bending frequency is ``f_hz`` (EI from eq. 9).
+
+        Only ``bending_stiffness`` changes (see :func:`railride.bending_stiffness_for`).
+
+        Parameters
+        ----------
+        f_hz : float
+            Free–free bending frequency of the carbody beam [Hz], > 0.
+
+        Returns
+        -------
+        Vehicle
+
+        Raises
+        ------
+        ValueError
+            If ``f_hz`` is not a single finite number > 0.
+
+        Examples
+        --------
+        >>> import railride as rr
+        >>> round(rr.bending_frequency(rr.PAPER_VEHICLE.with_bending_frequency(12.0)), 6)
+        12.0
+        """
         return self.replace(bending_stiffness=bending_stiffness_for(self, f_hz))
 
     def as_dict(self) -> dict[str, float]:
-        """Field name to value, for JSON output and override files."""
+        """Field name to value, for JSON output and override files.
+
+        Returns
+        -------
+        dict of str to float
+            Every field, in declaration order.
+
+        Examples
+        --------
+        >>> import railride as rr
+        >>> d = rr.PAPER_VEHICLE.as_dict()
+        >>> len(d), d["bogie_mass"]
+        (17, 3200.0)
+        """
         return dataclasses.asdict(self)
 
 
@@ -196,8 +354,32 @@ PAPER_VEHICLE = Vehicle(
 def load_overrides(path: str | Path) -> dict[str, Any]:
     """Read a JSON or TOML file of parameter overrides into a dict.
 
-    Raises ``ValueError`` for a missing file, an unreadable one, an unknown
-    extension or a document that is not a table of name/value pairs.
+    The names and values are not checked here; :func:`vehicle_from_file` applies them.
+
+    Parameters
+    ----------
+    path : str or Path
+        A ``.json`` or ``.toml`` file (UTF-8) holding one table of ``name = value`` pairs.
+
+    Returns
+    -------
+    dict
+        The table as read.
+
+    Raises
+    ------
+    ValueError
+        For an extension other than ``.json``/``.toml``, a file that cannot be
+        read or is not UTF-8, invalid JSON/TOML, or a document that is not a table.
+
+    Examples
+    --------
+    >>> import pathlib, tempfile
+    >>> with tempfile.TemporaryDirectory() as tmp:
+    ...     path = pathlib.Path(tmp, "heavier.toml")
+    ...     _ = path.write_text("carbody_mass = 40.0e3", encoding="utf-8")
+    ...     load_overrides(path)
+    {'carbody_mass': 40000.0}
     """
     path = Path(path)
     if path.suffix.lower() not in (".json", ".toml"):
@@ -218,7 +400,36 @@ def load_overrides(path: str | Path) -> dict[str, Any]:
 
 
 def vehicle_from_file(path: str | Path, base: Vehicle = PAPER_VEHICLE) -> Vehicle:
-    """``base`` with the overrides of a JSON/TOML file applied (see :func:`load_overrides`)."""
+    """``base`` with the overrides of a JSON/TOML file applied (see :func:`load_overrides`).
+
+    This is what ``python -m railride ... --vehicle FILE`` reads.
+
+    Parameters
+    ----------
+    path : str or Path
+        A ``.json`` or ``.toml`` file of field names and SI values.
+    base : Vehicle
+        The vehicle the overrides apply to.
+
+    Returns
+    -------
+    Vehicle
+
+    Raises
+    ------
+    ValueError
+        If the file is refused by :func:`load_overrides`, or a name is unknown or
+        a value breaks a rule of :class:`Vehicle` (the message names the file).
+
+    Examples
+    --------
+    >>> import pathlib, tempfile
+    >>> with tempfile.TemporaryDirectory() as tmp:
+    ...     path = pathlib.Path(tmp, "stiffer.json")
+    ...     _ = path.write_text('{"primary_vertical_stiffness": 3.0e6}', encoding="utf-8")
+    ...     vehicle_from_file(path).primary_vertical_stiffness
+    3000000.0
+    """
     overrides: Mapping[str, Any] = load_overrides(path)
     try:
         return base.replace(**overrides)

@@ -30,6 +30,35 @@ class WeightingConstants:
 
     Frequencies in Hz. ``q1`` is shared by the high-pass at ``f1`` and the
     low-pass at ``f2``; ``q2`` belongs to ``f4``, ``q3`` to ``f5``, ``q4`` to ``f6``.
+    The defaults are those of EN 12299 for vertical comfort (:data:`EN12299_WB`).
+
+    Attributes
+    ----------
+    f1, f2 : float
+        Corner frequencies of the band-limiting high-pass and low-pass ``W_a`` [Hz].
+    q1 : float
+        Quality factor of both band-limiting filters.
+    f3, f4 : float
+        Acceleration–velocity transition of ``W_b`` [Hz].
+    q2 : float
+        Quality factor at ``f4``.
+    f5, f6 : float
+        Upward step of ``W_b`` [Hz].
+    q3, q4 : float
+        Quality factors at ``f5`` and ``f6``.
+    k : float
+        Gain constant of ``W_b``.
+
+    Raises
+    ------
+    ValueError
+        If a constant is not a finite number > 0.
+
+    Examples
+    --------
+    >>> c = WeightingConstants(q1=0.5)
+    >>> c.q1, c.f1
+    (0.5, 0.4)
     """
 
     f1: float = 0.4
@@ -60,14 +89,51 @@ def _quad(f_hz: float, q: float) -> NDArray[np.float64]:
 
 
 def weighting_wa(c: WeightingConstants = EN12299_WB) -> signal.TransferFunction:
-    """Band-limiting filter ``W_a`` (eq. 20): ``s² (2π f2)² / ([s² + …f1…][s² + …f2…])``."""
+    """Band-limiting filter ``W_a`` (eq. 20): ``s² (2π f2)² / ([s² + …f1…][s² + …f2…])``.
+
+    Second-order high-pass at ``f1`` times second-order low-pass at ``f2``,
+    both with quality factor ``q1`` (EN 12299 numbering; see the errata for eq. 20).
+
+    Parameters
+    ----------
+    c : WeightingConstants
+        Filter constants.
+
+    Returns
+    -------
+    scipy.signal.TransferFunction
+        Continuous-time ``W_a(s)``, numerator of degree 2 and denominator of degree 4.
+
+    Examples
+    --------
+    >>> wa = weighting_wa()
+    >>> wa.num.size - 1, wa.den.size - 1
+    (2, 4)
+    """
     num = np.array([(2 * np.pi * c.f2) ** 2, 0.0, 0.0])
     den = np.polymul(_quad(c.f1, c.q1), _quad(c.f2, c.q1))
     return signal.TransferFunction(num, den)
 
 
 def weighting_wb(c: WeightingConstants = EN12299_WB) -> signal.TransferFunction:
-    """Frequency weighting ``W_b`` (eq. 21), static gain ``K``."""
+    """Frequency weighting ``W_b`` (eq. 21), static gain ``K``.
+
+    Parameters
+    ----------
+    c : WeightingConstants
+        Filter constants.
+
+    Returns
+    -------
+    scipy.signal.TransferFunction
+        Continuous-time ``W_b(s)``, numerator of degree 3 and denominator of degree 4.
+
+    Examples
+    --------
+    >>> wb = weighting_wb()
+    >>> wb.num.size - 1, wb.den.size - 1
+    (3, 4)
+    """
     gain = 2 * np.pi * c.k * c.f4**2 * c.f6**2 / (c.f3 * c.f5**2)
     num = gain * np.polymul([1.0, 2 * np.pi * c.f3], _quad(c.f5, c.q3))
     den = np.polymul(_quad(c.f4, c.q2), _quad(c.f6, c.q4))
@@ -75,13 +141,57 @@ def weighting_wb(c: WeightingConstants = EN12299_WB) -> signal.TransferFunction:
 
 
 def weighting_wab(c: WeightingConstants = EN12299_WB) -> signal.TransferFunction:
-    """Vertical comfort weighting ``W_ab = W_a · W_b``."""
+    """Vertical comfort weighting ``W_ab = W_a · W_b`` (eq. 19), the weighting of N_MVZ.
+
+    Parameters
+    ----------
+    c : WeightingConstants
+        Filter constants.
+
+    Returns
+    -------
+    scipy.signal.TransferFunction
+        The product of :func:`weighting_wa` and :func:`weighting_wb`.
+
+    Examples
+    --------
+    >>> wab = weighting_wab()
+    >>> wab.num.size - 1, wab.den.size - 1
+    (5, 8)
+    """
     wa, wb = weighting_wa(c), weighting_wb(c)
     return signal.TransferFunction(np.polymul(wa.num, wb.num), np.polymul(wa.den, wb.den))
 
 
 def weighting_gain(f_hz: ArrayLike, which: str = "ab", c: WeightingConstants = EN12299_WB) -> NDArray[np.float64]:
-    """Gain ``|H(i 2π f)|`` of ``W_a``, ``W_b`` or ``W_ab`` (``which`` = "a", "b", "ab")."""
+    """Gain ``|H(i 2π f)|`` of ``W_a``, ``W_b`` or ``W_ab`` (eqs. 19–21).
+
+    Parameters
+    ----------
+    f_hz : array_like
+        Frequencies [Hz], finite and > 0.
+    which : {"a", "b", "ab"}
+        The filter: :func:`weighting_wa`, :func:`weighting_wb` or :func:`weighting_wab`.
+    c : WeightingConstants
+        Filter constants.
+
+    Returns
+    -------
+    ndarray
+        Gain (dimensionless), same shape as ``f_hz``.
+
+    Raises
+    ------
+    ValueError
+        For an unknown ``which``, or a frequency that is not finite and > 0.
+
+    Examples
+    --------
+    >>> weighting_gain([0.5, 5.0, 20.0]).round(3)
+    array([0.337, 0.957, 0.798])
+    >>> float(weighting_gain(5.0, "a").round(3))  # W_a passes the comfort band unchanged
+    1.0
+    """
     filters = {"a": weighting_wa, "b": weighting_wb, "ab": weighting_wab}
     if which not in filters:
         raise ValueError(f"unknown weighting {which!r}; expected one of 'a', 'b', 'ab'")

@@ -25,16 +25,52 @@ __all__ = ["FigureData", "PaperFigure", "write_csv", "markdown_table"]
 
 
 class FigureData(Protocol):
-    """The data behind one figure."""
+    """The data behind one figure: any object with a ``columns()`` method.
+
+    The compute function ``figNN_data`` of each paper figure returns one (a
+    small frozen dataclass); :func:`write_csv` writes its columns.
+    """
 
     def columns(self) -> Mapping[str, ArrayLike]:
-        """Equal-length columns (name -> values) for a CSV file, units in the names (``f_hz``, ``psd_...``)."""
+        """Equal-length columns (name -> values) for a CSV file, units in the names (``f_hz``, ``psd_...``).
+
+        Returns
+        -------
+        mapping of str to array_like
+            Columns of equal length, in the order they are written.
+        """
         ...
 
 
 @dataclass(frozen=True)
 class PaperFigure:
-    """One reproduced figure of the paper: its key (``"fig09"``), title, compute and plot functions."""
+    """One reproduced figure of the paper: its key (``"fig09"``), title, compute and plot functions.
+
+    Attributes
+    ----------
+    key : str
+        ``"figNN"``, two digits: the file stem of ``python -m railride reproduce``.
+    title : str
+        The paper's caption, shortened.
+    data : callable
+        ``data(vehicle)`` computes the :class:`FigureData` behind the figure.
+    plot : callable
+        ``plot(data)`` draws it and returns a :class:`matplotlib.figure.Figure`.
+
+    Examples
+    --------
+    >>> import matplotlib.pyplot as plt
+    >>> import railride as rr
+    >>> from railride.sensitivity import comfort_sweep
+    >>> def data(vehicle):
+    ...     return comfort_sweep(vehicle, "bending_damping_ratio", [0.01, 0.03])
+    >>> def plot(sweep):
+    ...     fig, ax = plt.subplots()
+    ...     ax.plot(sweep.values, sweep.n_mv)
+    ...     return fig
+    >>> item = PaperFigure("fig99", "N_MVZ against the bending damping ratio", data, plot)
+    >>> plt.close(item.plot(item.data(rr.PAPER_VEHICLE)))
+    """
 
     key: str
     title: str
@@ -51,10 +87,30 @@ def _cell(value: Any) -> str:
 def write_csv(columns: Mapping[str, ArrayLike], path: str | Path) -> None:
     """Write equal-length ``columns`` to ``path`` as CSV, floats with 10 significant digits (byte-identical reruns).
 
+    One header row of column names, then one row per entry; ``\n`` line ends, UTF-8.
+
+    Parameters
+    ----------
+    columns : mapping of str to array_like
+        Column name -> values (each flattened), all of the same length.
+    path : str or Path
+        The file to write (replaced if it exists).
+
     Raises
     ------
     ValueError
         If the columns are empty or of different lengths, or a number is not finite.
+
+    Examples
+    --------
+    >>> import pathlib, tempfile
+    >>> with tempfile.TemporaryDirectory() as tmp:
+    ...     path = pathlib.Path(tmp, "psd.csv")
+    ...     write_csv({"f_hz": [0.5, 1.0], "psd": [1 / 3, 2e-7]}, path)
+    ...     print(path.read_text(encoding="utf-8"), end="")
+    f_hz,psd
+    0.5,0.3333333333
+    1,2e-07
     """
     cols = {k: np.asarray(v).ravel() for k, v in columns.items()}
     if not cols:
@@ -73,7 +129,28 @@ def write_csv(columns: Mapping[str, ArrayLike], path: str | Path) -> None:
 
 
 def markdown_table(columns: Mapping[str, ArrayLike]) -> str:
-    """Equal-length ``columns`` as a GitHub-flavoured Markdown table (values formatted like :func:`write_csv`)."""
+    """Equal-length ``columns`` as a GitHub-flavoured Markdown table (values formatted like :func:`write_csv`).
+
+    A ``|`` inside a value is escaped.
+
+    Parameters
+    ----------
+    columns : mapping of str to array_like
+        Column name -> values, all of the same length.
+
+    Returns
+    -------
+    str
+        Header, rule and one line per row, ending in a newline.
+
+    Examples
+    --------
+    >>> print(markdown_table({"point": ["C", "B1"], "N_MV": [1.9205633148, 1.86]}), end="")
+    | point | N_MV |
+    |---|---|
+    | C | 1.920563315 |
+    | B1 | 1.86 |
+    """
     cols = {k: list(np.asarray(v, dtype=object).ravel()) for k, v in columns.items()}
     head = "| " + " | ".join(cols) + " |"
     rule = "|" + "|".join("---" for _ in cols) + "|"
