@@ -102,9 +102,9 @@ class Vehicle:
     bogie_wheelbase : float
         Distance between the wheelsets of a bogie ``2 a_b`` [m], shorter than ``2 a_c``.
     h_carbody : float
-        Height ``h_c`` of the longitudinal secondary suspension below the carbody's neutral axis [m].
+        Distance ``h_c`` of the secondary suspension plane from the carbody's neutral fibre [m].
     h_bogie : float
-        Height ``h_b`` of the longitudinal secondary suspension above the bogie's centre [m].
+        Distance ``h_b`` of the secondary suspension plane from the bogie's centre of gravity [m].
     secondary_vertical_stiffness : float
         ``2 k_zc`` [N/m] per bogie.
     secondary_vertical_damping : float

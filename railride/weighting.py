@@ -141,7 +141,7 @@ def weighting_wb(c: WeightingConstants = EN12299_WB) -> signal.TransferFunction:
 
 
 def weighting_wab(c: WeightingConstants = EN12299_WB) -> signal.TransferFunction:
-    """Vertical comfort weighting ``W_ab = W_a · W_b`` (eq. 19), the weighting of N_MVZ.
+    """Vertical comfort weighting ``W_ab = W_a · W_b``, the weighting of N_MVZ (eqs. 19, 26–27).
 
     Parameters
     ----------
