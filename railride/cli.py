@@ -122,9 +122,14 @@ def main(argv: Sequence[str] | None = None) -> int:
     Returns
     -------
     int
-        The exit status, 0. A usage error or a refused value (``ValueError``)
-        instead prints one line ``railride: error: ...`` to stderr and exits
-        with status 2 (``SystemExit``); ``--help`` exits with status 0.
+        The exit status, 0, once the result is printed.
+
+    Raises
+    ------
+    SystemExit
+        With status 2, after printing one line ``railride: error: ...`` to stderr,
+        for a usage error or a value the library refuses (``ValueError``); with
+        status 0 after ``--help``.
 
     Examples
     --------

@@ -122,10 +122,10 @@ class Vehicle:
     ------
     ValueError
         If a value is not a real number (a bool is refused) or not finite; if a
-        mass, inertia, length, wheelbase, stiffness or ``EI`` is not > 0 or a
-        damping, height or ``secondary_longitudinal_stiffness`` is negative; if
-        ``bending_damping_ratio >= 1``; if ``carbody_wheelbase >= carbody_length``
-        or ``bogie_wheelbase >= carbody_wheelbase``.
+        value is not > 0 (the dampers, ``bending_damping_ratio``, ``h_carbody``,
+        ``h_bogie`` and ``secondary_longitudinal_stiffness`` may be 0, not
+        negative); if ``bending_damping_ratio >= 1``; if
+        ``carbody_wheelbase >= carbody_length`` or ``bogie_wheelbase >= carbody_wheelbase``.
 
     Examples
     --------
