@@ -37,12 +37,12 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from numpy.typing import NDArray
+from numpy.typing import ArrayLike, NDArray
 
 from railride.beam import bending_frequency, modal_mass, mode_shape, mode_slope
 from railride.vehicle import Vehicle
 
-__all__ = ["DOF_NAMES", "SystemMatrices", "system_matrices", "point_output_vectors"]
+__all__ = ["DOF_NAMES", "SystemMatrices", "system_matrices", "output_vectors", "point_output_vectors"]
 
 DOF_NAMES = ("z_c", "theta_c", "T_c", "z_b1", "theta_b1", "z_b2", "theta_b2")
 """Names of the seven coordinates, in the order of ``p``."""
@@ -122,14 +122,70 @@ def system_matrices(vehicle: Vehicle) -> SystemMatrices:
     return SystemMatrices(M=M, C=C, K=K, P=P, R=R)
 
 
+def output_vectors(vehicle: Vehicle, x_m: ArrayLike) -> NDArray[np.float64]:
+    """Rows map ``p`` to the vertical deflection ``w_c(x)`` of the carbody at positions ``x_m`` (eq. 7).
+
+    ``w_c(x) = z_c + (x − L_c/2) theta_c + X_c(x) T_c``: the rigid bounce, the
+    rigid pitch about the centre and the first bending mode; the bogie
+    coordinates do not enter.
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+    x_m : array_like
+        Positions along the carbody [m], measured from its rear end, each in ``[0, L_c]``.
+
+    Returns
+    -------
+    ndarray, shape ``x_m.shape + (7,)``
+        ``output_vectors(v, x) @ p`` is ``w_c(x)`` for the coordinates ``p`` (order of :data:`DOF_NAMES`).
+
+    Raises
+    ------
+    ValueError
+        If a position is not finite or lies outside the carbody, ``0 <= x_m <= L_c``.
+
+    Examples
+    --------
+    >>> from railride import PAPER_VEHICLE
+    >>> rows = output_vectors(PAPER_VEHICLE, [0.0, 13.0])
+    >>> rows.shape, rows[:, :2].tolist()
+    ((2, 7), [[1.0, -13.0], [1.0, 0.0]])
+    """
+    try:
+        x = np.asarray(x_m, dtype=float)
+    except (TypeError, ValueError):
+        raise ValueError(f"x_m must be positions in m along the carbody, got {x_m!r}") from None
+    length = vehicle.carbody_length
+    bad = ~np.isfinite(x) | (x < 0.0) | (x > length)
+    if np.any(bad):
+        first = x[bad].flat[0] if x.ndim else x.item()
+        raise ValueError(f"x_m must be finite and within the carbody, 0 <= x_m <= L_c = {length:g} m, got {first!r}")
+    out = np.zeros((*x.shape, 7))
+    out[..., 0] = 1.0
+    out[..., 1] = x - length / 2
+    out[..., 2] = mode_shape(vehicle, x)
+    return out
+
+
 def point_output_vectors(vehicle: Vehicle) -> NDArray[np.float64]:
     """Rows map ``p`` to the vertical displacement of the carbody at C, B1, B2 (eqs. 22–23).
 
-    ``w_c(x) = z_c + (x − L_c/2) theta_c + X_c(x) T_c`` at ``x = L_c/2, l_1, l_2``.
+    :func:`output_vectors` at ``x = L_c/2, l_1, l_2``.
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+
+    Returns
+    -------
+    ndarray, shape (3, 7)
+        One row per point of :data:`railride.POINTS`.
+
+    Examples
+    --------
+    >>> from railride import PAPER_VEHICLE
+    >>> point_output_vectors(PAPER_VEHICLE)[:, 1].tolist()  # lever arms of the pitch: 0, +a_c, -a_c
+    [0.0, 9.5, -9.5]
     """
-    x = np.array([vehicle.carbody_length / 2, *vehicle.support_positions])
-    out = np.zeros((3, 7))
-    out[:, 0] = 1.0
-    out[:, 1] = x - vehicle.carbody_length / 2
-    out[:, 2] = mode_shape(vehicle, x)
-    return out
+    return output_vectors(vehicle, [vehicle.carbody_length / 2, *vehicle.support_positions])

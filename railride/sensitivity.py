@@ -17,7 +17,7 @@ from railride.comfort import comfort_index
 from railride.response import POINTS
 from railride.vehicle import Vehicle
 
-__all__ = ["ComfortSweep", "comfort_sweep"]
+__all__ = ["ComfortSweep", "comfort_sweep", "value_for_index"]
 
 
 @dataclass(frozen=True)
@@ -95,3 +95,76 @@ def comfort_sweep(
         ci = comfort_index(vehicle.replace(**{field: float(x)}), speed_kmh, track)
         rows.append([ci.C, ci.B1, ci.B2])
     return ComfortSweep(field, vals, float(speed_kmh), track, np.array(rows))
+
+
+def value_for_index(
+    vehicle: Vehicle,
+    field: str,
+    point: str,
+    n_mv: float,
+    bracket: tuple[float, float],
+    speed_kmh: float = 250.0,
+    track: str = "low",
+) -> float:
+    """The value of one vehicle field at which N_MVZ (eqs. 26–27) at ``point`` equals ``n_mv``.
+
+    Brent's method on ``bracket``, to 1e-6 of the field's value (relative).
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+        The base vehicle; every other field is kept.
+    field : str
+        Name of the field to vary, e.g. ``"bending_damping_ratio"``.
+    point : {"C", "B1", "B2"}
+        Reference point of the carbody.
+    n_mv : float
+        Target comfort index.
+    bracket : (float, float)
+        Two values of the field between which N_MVZ - ``n_mv`` changes sign.
+    speed_kmh : float
+        Running speed [km/h].
+    track : {"low", "high"}
+        Track quality (eq. 2).
+
+    Returns
+    -------
+    float
+        The field's value (SI units of the field).
+
+    Raises
+    ------
+    ValueError
+        For an unknown point or field, a value the vehicle refuses, a target
+        that is not finite and > 0, or a bracket whose ends do not enclose the target.
+
+    Examples
+    --------
+    >>> import railride as rr
+    >>> z = value_for_index(rr.PAPER_VEHICLE, "bending_damping_ratio", "C", 1.95, (0.01, 0.03))
+    >>> round(float(rr.comfort_index(rr.PAPER_VEHICLE.replace(bending_damping_ratio=z), 250, "low").C), 4)
+    1.95
+    """
+    from scipy.optimize import brentq
+
+    if not isinstance(vehicle, Vehicle):
+        raise TypeError(f"vehicle must be a Vehicle, got {type(vehicle).__name__}")
+    if point not in POINTS:
+        raise ValueError(f"point must be one of {', '.join(POINTS)}, got {point!r}")
+    target = float(n_mv)
+    if not np.isfinite(target) or target <= 0:
+        raise ValueError(f"n_mv must be finite and > 0, got {n_mv!r}")
+    lo, hi = (float(b) for b in bracket)
+    if not lo < hi:
+        raise ValueError(f"bracket must be (lower, upper) with lower < upper, got {bracket!r}")
+
+    def excess(x: float) -> float:
+        return float(getattr(comfort_index(vehicle.replace(**{field: x}), speed_kmh, track), point)) - target
+
+    f_lo, f_hi = excess(lo), excess(hi)
+    if f_lo * f_hi > 0:
+        raise ValueError(
+            f"N_MVZ at {point} does not cross {target:g} between {field} = {lo:g} and {hi:g} "
+            f"(it is {f_lo + target:.4g} and {f_hi + target:.4g})"
+        )
+    return float(brentq(excess, lo, hi, xtol=1e-6 * max(abs(lo), abs(hi)), rtol=1e-10))

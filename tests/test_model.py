@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 import railride as rr
-from railride.model import point_output_vectors
+from railride.model import output_vectors, point_output_vectors
 
 V = rr.PAPER_VEHICLE
 S = rr.system_matrices(V)
@@ -135,3 +135,31 @@ def test_errata_name_every_equation_corrected_in_the_assembly():
 def test_transfer_refuses_bad_frequency_grids(bad):
     with pytest.raises(ValueError, match="f_hz"):
         rr.point_transfer(V, bad)
+
+
+def test_output_vectors_are_the_rigid_terms_plus_the_bending_shape_anywhere_on_the_carbody():
+    x = np.linspace(0.0, V.carbody_length, 27)
+    rows = output_vectors(V, x)
+    assert rows.shape == (27, 7)
+    np.testing.assert_array_equal(rows[:, 0], 1.0)  # bounce moves every point alike
+    np.testing.assert_allclose(rows[:, 1], x - V.carbody_length / 2)  # pitch about the centre, nose up
+    np.testing.assert_allclose(rows[:, 2], rr.mode_shape(V, x))  # eq. (8)
+    np.testing.assert_array_equal(rows[:, 3:], 0.0)  # the bogies do not deflect the carbody
+
+
+def test_point_output_vectors_are_the_output_vectors_at_the_centre_and_the_supports():
+    x = [V.carbody_length / 2, *V.support_positions]
+    np.testing.assert_array_equal(point_output_vectors(V), output_vectors(V, x))
+    # the lever arms of the pitch at C, B1, B2 are 0, +a_c, -a_c (Table 1: 2 a_c = 19 m)
+    np.testing.assert_allclose(point_output_vectors(V)[:, 1], [0.0, 9.5, -9.5])
+
+
+def test_output_vectors_keep_the_shape_of_the_positions():
+    assert output_vectors(V, 13.0).shape == (7,)
+    assert output_vectors(V, np.zeros((2, 3))).shape == (2, 3, 7)
+
+
+@pytest.mark.parametrize("bad", [-0.1, 26.5, np.nan, [1.0, np.inf], "front"])
+def test_output_vectors_refuse_positions_off_the_carbody(bad):
+    with pytest.raises(ValueError, match="x_m"):
+        output_vectors(V, bad)

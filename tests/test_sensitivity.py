@@ -31,3 +31,22 @@ def test_sweep_at_the_base_value_reproduces_the_base_vehicle():
 def test_sweep_refuses_bad_input(field, values, error):
     with pytest.raises(error):
         comfort_sweep(rr.PAPER_VEHICLE, field, values)
+
+
+def test_value_for_index_hits_the_target_index_inside_the_bracket():
+    from railride.sensitivity import value_for_index
+
+    target = float(comfort_sweep(rr.PAPER_VEHICLE, "bending_damping_ratio", [0.025]).n_mv[0, 1])
+    z = value_for_index(rr.PAPER_VEHICLE, "bending_damping_ratio", "B1", target, (0.01, 0.04))
+    assert z == pytest.approx(0.025, rel=1e-4)  # the sweep's own value is recovered
+
+
+@pytest.mark.parametrize(
+    ("point", "n_mv", "bracket"),
+    [("D", 1.9, (0.01, 0.03)), ("C", 10.0, (0.01, 0.03)), ("C", -1.0, (0.01, 0.03)), ("C", 1.9, (0.03, 0.01))],
+)
+def test_value_for_index_refuses_targets_it_cannot_bracket(point, n_mv, bracket):
+    from railride.sensitivity import value_for_index
+
+    with pytest.raises(ValueError):
+        value_for_index(rr.PAPER_VEHICLE, "bending_damping_ratio", point, n_mv, bracket)

@@ -1,0 +1,157 @@
+"""The model chapter's figures and tables: data that follows the vehicle, checked against independent sources."""
+
+import matplotlib
+
+matplotlib.use("Agg")
+
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import pytest  # noqa: E402
+
+import railride as rr  # noqa: E402
+from railride.figures import PAPER_FIGURES  # noqa: E402
+from railride.figures import model as fm  # noqa: E402
+from railride.figures.base import write_csv  # noqa: E402
+
+V = rr.PAPER_VEHICLE
+STIFF = V.with_bending_frequency(10.0)
+HEAVY = V.replace(carbody_mass=40.8e3, carbody_inertia=2.35e6, bending_damping_ratio=0.03)
+
+
+def test_fig01_is_registered_for_reproduce_with_the_papers_title():
+    assert PAPER_FIGURES["fig01"].data is fm.fig01_data
+    assert PAPER_FIGURES["fig01"].plot is fm.plot_fig01
+    assert PAPER_FIGURES["fig01"].title == rr.paper.PAPER_ITEMS["fig-1"]
+
+
+def test_fig01_geometry_is_table_1_measured_from_the_rear_end():
+    d = fm.fig01_data(V)
+    # Table 1: L_c = 26 m, 2 a_c = 19 m, 2 a_b = 2.56 m -> supports at 13 ± 9.5 m, wheelsets at 13 ± 9.5 ± 1.28 m
+    assert d.support_positions == pytest.approx((22.5, 3.5))
+    assert d.wheelset_positions == pytest.approx((23.78, 21.22, 4.78, 2.22))
+    assert (d.h_carbody, d.h_bogie) == (1.30, 0.20)
+    # the bending shape of eq. (8) is symmetric about the centre, largest at the free ends
+    np.testing.assert_allclose(d.bending_shape, d.bending_shape[::-1], atol=1e-9)
+    assert abs(d.bending_shape[0]) == pytest.approx(1.0)
+
+
+def test_fig01_follows_the_vehicle_geometry():
+    d = fm.fig01_data(V.replace(carbody_wheelbase=17.0, bogie_wheelbase=3.0))
+    assert d.support_positions == pytest.approx((21.5, 4.5))
+    assert d.wheelset_positions[0] - d.wheelset_positions[1] == pytest.approx(3.0)
+
+
+def test_fig01_columns_are_equal_length_and_write_as_csv(tmp_path):
+    cols = fm.fig01_data(V).columns()
+    assert len({len(c) for c in cols.values()}) == 1
+    assert dict(zip(cols["symbol"], cols["value_m"], strict=True))["l_1"] == pytest.approx(22.5)
+    write_csv(cols, tmp_path / "fig01.csv")
+    assert (tmp_path / "fig01.csv").read_text().startswith("item,symbol,value_m,measured_from\n")
+
+
+def test_plot_fig01_is_one_drawing_at_text_width():
+    fig = fm.plot_fig01(fm.fig01_data(V))
+    assert fig.get_size_inches()[0] == pytest.approx(7.0)
+    assert len(fig.axes) == 1 and not fig.axes[0].axison
+    plt.close(fig)
+
+
+def test_table1_holds_the_printed_values_for_the_paper_vehicle():
+    cols = fm.table1_columns(V)
+    by_field = dict(zip(cols["field"], cols["value"], strict=True))
+    # the printed Table 1, in its units
+    assert by_field["carbody_mass"] == "34" and by_field["carbody_inertia"] == "1.96"
+    assert by_field["bending_stiffness"] == "3.02" and by_field["secondary_vertical_damping"] == "34.3"
+    assert set(cols["field"]) == set(V.as_dict())  # every parameter of the model, once
+    assert "Table 1" not in cols
+    assert len({len(c) for c in cols.values()}) == 1
+
+
+def test_table1_of_another_vehicle_shows_its_values_beside_the_papers():
+    cols = fm.table1_columns(HEAVY)
+    row = cols["field"].index("carbody_mass")
+    assert (cols["value"][row], cols["Table 1"][row]) == ("40.8", "34")
+    same = cols["field"].index("bogie_mass")
+    assert cols["value"][same] == cols["Table 1"][same]
+
+
+def test_modes_columns_are_the_modes_of_the_vehicle():
+    cols = fm.modes_columns(STIFF)
+    found = rr.modes(STIFF)
+    assert cols["mode"] == [m.name for m in found]
+    assert cols["frequency_hz"] == sorted(cols["frequency_hz"])
+    assert dict(zip(cols["mode"], cols["frequency_hz"], strict=True))["carbody bending"] == pytest.approx(
+        rr.natural_frequencies(STIFF)["carbody bending"]
+    )
+
+
+@pytest.mark.parametrize("vehicle", [V, STIFF, HEAVY], ids=["paper", "stiff", "heavy"])
+def test_mode_shapes_are_eq7_applied_to_each_modes_coordinates(vehicle):
+    d = fm.mode_shapes_data(vehicle)
+    by_name = {m.name: m for m in rr.modes(vehicle)}
+    x = d.x_m
+    for name, w in zip(d.names, d.deflection, strict=True):
+        z_c, th_c, t_c = by_name[name].shape[:3]
+        direct = z_c + (x - vehicle.carbody_length / 2) * th_c + rr.mode_shape(vehicle, x) * t_c
+        direct = (direct / direct[np.argmax(np.abs(direct))]).real
+        direct *= np.sign(direct[-1])  # the convention: the front end moves up
+        np.testing.assert_allclose(w, direct, atol=1e-12)
+        assert np.max(np.abs(w)) == pytest.approx(1.0)
+    # the points lie on the curves
+    for k, (p, xp) in enumerate(d.point_x_m.items()):
+        assert p in rr.POINTS
+        np.testing.assert_allclose(d.point_deflection[:, k], [np.interp(xp, x, w) for w in d.deflection], atol=2e-3)
+
+
+def test_pitch_mode_vanishes_at_the_centre_and_bending_moves_centre_against_ends():
+    d = fm.mode_shapes_data(V)
+    c = list(d.point_x_m).index("C")
+    pitch, bending = d.deflection[1], d.deflection[2]
+    assert abs(d.point_deflection[1, c]) < 0.05
+    assert pitch[0] * pitch[-1] < 0  # the ends move against each other
+    assert bending[0] * d.point_deflection[2, c] < 0  # centre against the free ends
+
+
+def test_track_psd_data_is_eqs_2_and_3():
+    d = fm.track_psd_data(speeds_kmh=(100.0, 250.0))
+    np.testing.assert_allclose(d.spatial["low"], rr.spatial_psd(d.wavenumber_rad_per_m, "low"))
+    # eq. (3): G(omega) = S(omega / V) / V
+    v = 250 / 3.6
+    omega = 2 * np.pi * d.f_hz
+    np.testing.assert_allclose(d.temporal[("high", 250.0)], rr.spatial_psd(omega / v, "high") / v, rtol=1e-12)
+    # the two qualities differ by the ratio of their coefficients A at every wavenumber
+    ratio = rr.TRACK_QUALITY["low"] / rr.TRACK_QUALITY["high"]
+    np.testing.assert_allclose(d.spatial["low"] / d.spatial["high"], ratio)
+    cols = d.columns()
+    assert len({len(c) for c in cols.values()}) == 1 and "G_low_250kmh_m2_per_rad_per_s" in cols
+
+
+def test_plots_return_figures_with_labelled_axes():
+    for fig in (fm.plot_mode_shapes(fm.mode_shapes_data(V)), fm.plot_track_psd(fm.track_psd_data())):
+        for ax in fig.axes:
+            assert ax.get_ylabel()
+        assert fig.axes[-1].get_xlabel()
+        assert fig.get_size_inches()[0] == pytest.approx(7.0)
+        plt.close(fig)
+
+
+def test_moduli_consistency_follows_eq9_scaling():
+    c = fm.moduli_consistency(V)
+    assert c.ratio_eq9 == pytest.approx((10 / 7) ** 2, rel=1e-12)  # EI grows with f²
+    assert c.ei_8hz_eq9 == pytest.approx(rr.bending_stiffness_for(V, 8.0))
+    for f in (7.0, 10.0):
+        # the implied EI at 8 Hz, scaled back to f by (f/8)², is the paper's value
+        assert c.ei_8hz_implied[f] * (f / 8.0) ** 2 == pytest.approx(c.ei_paper[f], rel=1e-12)
+        assert c.mass_excess[f] == pytest.approx(c.ei_paper[f] / rr.bending_stiffness_for(V, f) - 1)
+
+
+@pytest.mark.parametrize("call", [fm.fig01_data, fm.table1_columns, fm.modes_columns, fm.mode_shapes_data])
+def test_functions_of_the_vehicle_refuse_something_else(call):
+    with pytest.raises(TypeError, match="vehicle"):
+        call({"carbody_mass": 34e3})
+
+
+@pytest.mark.parametrize("n", [2, 0, 2.5])
+def test_grids_refuse_too_few_points(n):
+    with pytest.raises(ValueError, match="n_points"):
+        fm.mode_shapes_data(V, n_points=n)
