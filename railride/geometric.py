@@ -12,19 +12,37 @@ For the carbody wheelbase ``2 a_c`` the "bounce" and "pitch" are those of the
 pair of bogie planes: eq. (30) filters their symmetrical bounce and
 antisymmetrical pitch, eq. (31) their antisymmetrical bounce and symmetrical
 pitch (the paper prints the label of eq. 30 for both; see the errata).
+
+The kinematics behind the formulas are here too: :func:`wheelset_phases` gives
+the phase ``omega d_j / V`` by which wheelset ``j`` leads the carbody centre
+over one harmonic (eq. 1), :func:`plane_inputs` the bounce and pitch of the
+wheelset planes it produces (:data:`PLANE_MOTIONS`), and
+:func:`filtering_check` how much of each plane motion is left at the
+filtering velocities of each equation (zero for the motions
+:data:`FILTERED_MOTIONS` says it filters).
 """
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
-from numpy.typing import NDArray
+from numpy.typing import ArrayLike, NDArray
 
-from railride._checks import KMH, positive_scalar
+from railride._checks import KMH, positive_array, positive_scalar, speed_ms
 from railride.vehicle import Vehicle
 
-__all__ = ["N_MAX_LIMIT", "FilterFamily", "filtering_velocities"]
+__all__ = [
+    "FILTERED_MOTIONS",
+    "N_MAX_LIMIT",
+    "PLANE_MOTIONS",
+    "FilterFamily",
+    "filtering_check",
+    "filtering_velocities",
+    "plane_inputs",
+    "wheelset_phases",
+]
 
 N_MAX_LIMIT = 10_000
 """Largest ``n_max`` accepted (the paper uses 15)."""
@@ -81,3 +99,188 @@ def filtering_velocities(vehicle: Vehicle, f_hz: float, n_max: int = 15) -> tupl
             raise ValueError(f"f_hz = {f!r} Hz is too large: the filtering velocities overflow")
         out.append(FilterFamily(eq, wheelbase, motions, f, n, v / KMH))
     return tuple(out)
+
+
+PLANE_MOTIONS: dict[str, tuple[int, int, int, int]] = {
+    "front bogie bounce": (1, 1, 0, 0),
+    "front bogie pitch": (1, -1, 0, 0),
+    "rear bogie bounce": (0, 0, 1, 1),
+    "rear bogie pitch": (0, 0, 1, -1),
+    "symmetrical bounce": (1, 1, 1, 1),
+    "antisymmetrical bounce": (1, 1, -1, -1),
+    "symmetrical pitch": (1, -1, -1, 1),
+    "antisymmetrical pitch": (1, -1, 1, -1),
+}
+"""Motions of the wheelset planes (Figs. 4–6) as the signs they give wheelsets 1–4 (front to rear).
+
+A bogie plane bounces when its two wheelsets move together and pitches when
+they move apart; the two bogie planes bounce (or pitch) symmetrically when
+the pattern is mirror-symmetric about the carbody centre, antisymmetrically
+when it is mirror-antisymmetric.
+"""
+
+FILTERED_MOTIONS: dict[int, tuple[str, ...]] = {
+    28: ("front bogie bounce", "rear bogie bounce", "symmetrical bounce", "antisymmetrical bounce"),
+    29: ("front bogie pitch", "rear bogie pitch", "symmetrical pitch", "antisymmetrical pitch"),
+    30: ("symmetrical bounce", "antisymmetrical pitch"),
+    31: ("antisymmetrical bounce", "symmetrical pitch"),
+}
+"""The plane motions (keys of :data:`PLANE_MOTIONS`) each of eqs. (28)–(31) filters (eq. 31: see the errata)."""
+
+
+def _offsets(vehicle_or_offsets: Vehicle | ArrayLike) -> NDArray[np.float64]:
+    if isinstance(vehicle_or_offsets, Vehicle):
+        return np.array(vehicle_or_offsets.wheelset_offsets)
+    try:
+        d = np.asarray(vehicle_or_offsets, dtype=float)
+    except (TypeError, ValueError):
+        raise TypeError(
+            f"vehicle_or_offsets must be a Vehicle or a sequence of wheelset offsets in m, got {vehicle_or_offsets!r}"
+        ) from None
+    if d.ndim != 1 or d.size == 0 or not np.all(np.isfinite(d)):
+        raise ValueError(f"wheelset offsets must be a non-empty 1-D sequence of finite numbers in m, got {d!r}")
+    return d
+
+
+def wheelset_phases(
+    vehicle_or_offsets: Vehicle | ArrayLike, f_hz: ArrayLike, speed_kmh: ArrayLike
+) -> NDArray[np.float64]:
+    """The phase ``omega d_j / V`` by which each wheelset leads the carbody centre (eq. 1) [rad].
+
+    Over the harmonic irregularity ``eta(x) = exp(i Omega x)`` with
+    ``Omega = omega / V``, wheelset ``j``, a distance ``d_j`` ahead of the
+    carbody centre, moves as ``exp(i omega t) exp(i omega d_j / V)``.
+
+    Parameters
+    ----------
+    vehicle_or_offsets : Vehicle or array_like of float
+        A vehicle (its :attr:`~railride.Vehicle.wheelset_offsets` ``±a_c ± a_b``)
+        or the offsets ``d_j`` themselves [m], positive ahead of the centre.
+    f_hz : float or array_like
+        Frequency [Hz], > 0.
+    speed_kmh : float or array_like
+        Running speed [km/h], > 0; broadcast against ``f_hz``.
+
+    Returns
+    -------
+    ndarray of float, shape ``broadcast(f_hz, speed_kmh).shape + (n_wheelsets,)``
+        ``2 pi f d_j / V``.
+
+    Raises
+    ------
+    ValueError
+        If a frequency or speed is not finite and > 0, an offset is not finite,
+        or ``f_hz`` and ``speed_kmh`` do not broadcast.
+    TypeError
+        If ``vehicle_or_offsets`` is neither a vehicle nor numbers.
+
+    Examples
+    --------
+    At the eq. (29) velocity ``V = 2 a_b f`` the two wheelsets of a bogie are a
+    whole period apart:
+
+    >>> from railride import PAPER_VEHICLE as v
+    >>> phi = wheelset_phases(v, 8.0, 2 * v.a_b * 8.0 * 3.6)
+    >>> round(float((phi[0] - phi[1]) / (2 * np.pi)), 12)
+    1.0
+    """
+    d = _offsets(vehicle_or_offsets)
+    f = positive_array("f_hz", f_hz, "Hz")
+    speed = speed_ms(speed_kmh)
+    try:
+        omega, v = np.broadcast_arrays(2 * np.pi * f, speed)
+    except ValueError:
+        raise ValueError(f"f_hz of shape {f.shape} and speed_kmh of shape {speed.shape} do not broadcast") from None
+    return (omega / v)[..., None] * d
+
+
+def plane_inputs(
+    vehicle_or_offsets: Vehicle | ArrayLike, f_hz: ArrayLike, speed_kmh: ArrayLike
+) -> dict[str, NDArray[np.complex128]]:
+    """Complex amplitude of each wheelset-plane motion per unit amplitude of a harmonic irregularity.
+
+    For the sign pattern ``u`` of a motion (:data:`PLANE_MOTIONS`) this is
+    ``sum_j u_j exp(i omega d_j / V) / sum_j |u_j|``: the mean height of the
+    wheelsets for a bounce, and for a pitch the rise ``a_b theta`` of the plane
+    at its wheelsets (``theta`` the pitch angle; for the pair of planes, their
+    mean). Its modulus is 1 when the irregularity drives the motion fully and 0
+    when the motion is filtered.
+
+    Parameters
+    ----------
+    vehicle_or_offsets : Vehicle or array_like of 4 floats
+        The vehicle, or the offsets ``d_j`` of wheelsets 1–4 [m] (front to rear).
+    f_hz : float or array_like
+        Frequency [Hz], > 0.
+    speed_kmh : float or array_like
+        Running speed [km/h], > 0; broadcast against ``f_hz``.
+
+    Returns
+    -------
+    dict of str to ndarray of complex
+        Motion name -> amplitude, shape ``broadcast(f_hz, speed_kmh).shape``.
+
+    Raises
+    ------
+    ValueError
+        As :func:`wheelset_phases`, or if there are not four offsets.
+
+    Examples
+    --------
+    At the eq. (28) velocity ``V = 4 a_b f`` (``n = 0``) the front bogie plane
+    pitches fully and does not bounce:
+
+    >>> from railride import PAPER_VEHICLE as v
+    >>> z = plane_inputs(v, 1.17, 4 * v.a_b * 1.17 * 3.6)
+    >>> round(float(abs(z["front bogie bounce"])), 12), round(float(abs(z["front bogie pitch"])), 12)
+    (0.0, 1.0)
+    """
+    d = _offsets(vehicle_or_offsets)
+    if d.size != 4:
+        raise ValueError(f"plane_inputs needs the offsets of four wheelsets, got {d.size}")
+    p = np.exp(1j * wheelset_phases(d, f_hz, speed_kmh))
+    return {name: p @ np.array(u, dtype=float) / np.abs(u).sum() for name, u in PLANE_MOTIONS.items()}
+
+
+def filtering_check(vehicle: Vehicle, f_hz: float, n_max: int = 15) -> dict[str, Sequence]:
+    """How much of each wheelset-plane motion is left at the filtering velocities of each equation.
+
+    For every motion of :data:`PLANE_MOTIONS` and every equation (28)–(31),
+    the largest ``|plane_inputs|`` over that equation's velocities ``n <= n_max``
+    at ``f_hz``. A zero means the motion vanishes at every one of them: the
+    equation filters it (:data:`FILTERED_MOTIONS`).
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+    f_hz : float
+        Frequency [Hz], > 0.
+    n_max : int
+        Largest ``n`` (as :func:`filtering_velocities`).
+
+    Returns
+    -------
+    dict
+        Columns ``"motion"`` (the names) and ``"eq. (28)"`` … ``"eq. (31)"``
+        (arrays of the largest modulus, between 0 and 1).
+
+    Raises
+    ------
+    ValueError
+        As :func:`filtering_velocities`.
+
+    Examples
+    --------
+    >>> from railride import PAPER_VEHICLE
+    >>> cols = filtering_check(PAPER_VEHICLE, 1.17)
+    >>> i = cols["motion"].index("symmetrical pitch")
+    >>> [round(float(cols[f"eq. ({eq})"][i]), 3) for eq in (28, 29, 30, 31)]
+    [1.0, 0.0, 0.996, 0.0]
+    """
+    if not isinstance(vehicle, Vehicle):
+        raise TypeError(f"vehicle must be a Vehicle, got {type(vehicle).__name__}")
+    columns: dict[str, Sequence] = {"motion": list(PLANE_MOTIONS)}
+    for fam in filtering_velocities(vehicle, f_hz, n_max):
+        z = plane_inputs(vehicle, fam.f_hz, fam.speed_kmh)
+        columns[f"eq. ({fam.equation})"] = np.array([np.abs(z[name]).max() for name in PLANE_MOTIONS])
+    return columns

@@ -4,13 +4,14 @@ import numpy as np
 import pytest
 
 import railride as rr
+from railride.geometric import FILTERED_MOTIONS, PLANE_MOTIONS, filtering_check, plane_inputs, wheelset_phases
 
 V = rr.PAPER_VEHICLE
 
 
 def _phases(f_hz, speed_kmh):
     """exp(i omega d_j / V) for wheelsets 1-4: the input each wheelset sees from one harmonic."""
-    return np.exp(2j * np.pi * f_hz * np.array(V.wheelset_offsets) / (speed_kmh / 3.6))
+    return np.exp(1j * wheelset_phases(V, f_hz, speed_kmh))
 
 
 # combination of the four wheelset inputs that each equation filters (must vanish at its velocities)
@@ -71,3 +72,84 @@ def test_velocities_scale_with_frequency():
 def test_bad_filtering_input_is_refused(f_hz, n_max, message):
     with pytest.raises(ValueError, match=message):
         rr.filtering_velocities(V, f_hz, n_max)
+
+
+def test_wheelset_phase_is_omega_times_the_delay_of_each_wheelset():
+    # closed form of eq. (1): wheelset j at d_j = +-a_c +- a_b meets a bump d_j / V seconds before the centre
+    f, speed_kmh = 1.53, 120.0
+    delays = np.array([V.a_c + V.a_b, V.a_c - V.a_b, -V.a_c + V.a_b, -V.a_c - V.a_b]) / (speed_kmh * 1000 / 3600)
+    np.testing.assert_allclose(wheelset_phases(V, f, speed_kmh), 2 * np.pi * f * delays, rtol=1e-14)
+    np.testing.assert_array_equal(wheelset_phases(V, f, speed_kmh), wheelset_phases(V.wheelset_offsets, f, speed_kmh))
+
+
+def test_wheelset_phases_broadcast_frequency_against_speed():
+    f = np.array([1.17, 1.53, 8.0])
+    speeds = np.array([[50.0], [100.0]])
+    phi = wheelset_phases(V, f, speeds)
+    assert phi.shape == (2, 3, 4)
+    np.testing.assert_allclose(phi[1, 2], wheelset_phases(V, 8.0, 100.0))
+    np.testing.assert_allclose(phi[0], 2 * phi[1])  # half the speed, twice the phase
+
+
+@pytest.mark.parametrize(
+    ("args", "error", "message"),
+    [
+        ((V, 0.0, 100.0), ValueError, "f_hz"),
+        ((V, 1.0, -5.0), ValueError, "speed_kmh"),
+        ((V, [1.0, 2.0], [10.0, 20.0, 30.0]), ValueError, "broadcast"),
+        (([1.0, np.nan], 1.0, 10.0), ValueError, "offsets"),
+        (([], 1.0, 10.0), ValueError, "offsets"),
+        (("front", 1.0, 10.0), TypeError, "vehicle_or_offsets"),
+    ],
+)
+def test_bad_phase_input_is_refused(args, error, message):
+    with pytest.raises(error, match=message):
+        wheelset_phases(*args)
+
+
+def test_plane_inputs_need_four_wheelsets():
+    with pytest.raises(ValueError, match="four"):
+        plane_inputs([1.0, -1.0], 1.0, 10.0)
+
+
+@pytest.mark.parametrize("f_hz", [1.17, 1.53, 8.0, 10.08])
+def test_plane_inputs_vanish_exactly_at_the_filtering_velocities_of_their_equation(f_hz):
+    for fam in rr.filtering_velocities(V, f_hz, n_max=15):
+        z = plane_inputs(V, f_hz, fam.speed_kmh)
+        for name in FILTERED_MOTIONS[fam.equation]:
+            assert np.max(np.abs(z[name])) < 1e-12, (fam.equation, name)
+
+
+def test_plane_inputs_match_the_cosine_and_sine_products_of_the_derivation():
+    # section 4: the plane motions factor into cos/sin of omega a_c / V and omega a_b / V
+    f, speeds = 8.0, np.linspace(20.0, 250.0, 47)
+    wc, wb = (2 * np.pi * f * a / (speeds / 3.6) for a in (V.a_c, V.a_b))
+    z = plane_inputs(V, f, speeds)
+    expected = {
+        "front bogie bounce": np.cos(wb), "front bogie pitch": np.sin(wb),
+        "symmetrical bounce": np.cos(wc) * np.cos(wb), "antisymmetrical bounce": np.sin(wc) * np.cos(wb),
+        "antisymmetrical pitch": np.cos(wc) * np.sin(wb), "symmetrical pitch": np.sin(wc) * np.sin(wb),
+    }
+    for name, value in expected.items():
+        np.testing.assert_allclose(np.abs(z[name]), np.abs(value), atol=1e-13, err_msg=name)
+
+
+def test_filtering_check_is_zero_exactly_for_the_motions_each_equation_filters():
+    cols = filtering_check(V, 1.17, n_max=15)
+    assert cols["motion"] == list(PLANE_MOTIONS)
+    for eq in (28, 29, 30, 31):
+        for name, left in zip(cols["motion"], cols[f"eq. ({eq})"], strict=True):
+            if name in FILTERED_MOTIONS[eq]:
+                assert left < 1e-12, (eq, name)
+            else:  # some velocity of the equation excites the motion almost fully
+                assert left > 0.9, (eq, name)
+
+
+def test_filtered_motions_agree_with_the_labels_of_the_families():
+    for fam in rr.filtering_velocities(V, 1.0):
+        filtered = set(FILTERED_MOTIONS[fam.equation])
+        if fam.wheelbase == "carbody":  # e.g. "antisymmetrical bounce and symmetrical pitch"
+            assert set(fam.motions.split(" and ")) == filtered
+        else:  # "symmetrical and antisymmetrical bounce": every motion of that kind, of both planes
+            kind = fam.motions.split()[-1]
+            assert filtered == {m for m in PLANE_MOTIONS if m.endswith(kind)}
