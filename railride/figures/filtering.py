@@ -14,6 +14,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from matplotlib.ticker import MaxNLocator
 from numpy.typing import NDArray
 
 from railride.figures.base import PaperFigure
@@ -25,6 +26,7 @@ from railride.vehicle import PAPER_VEHICLE, Vehicle
 __all__ = [
     "FIGURES",
     "FREQUENCY_STYLE",
+    "SIMULATION_SPEEDS_KMH",
     "BogiePlaneData",
     "PlaneSketchData",
     "FilteringVelocityData",
@@ -40,6 +42,9 @@ __all__ = [
     "plot_fig08",
     "mark_filtering",
 ]
+
+SIMULATION_SPEEDS_KMH = (20.0, 250.0)
+"""The speed range of the paper's simulations [km/h] (the grey band of Figs. 7–8)."""
 
 FREQUENCY_STYLE = {"bounce": ("o", "#1f5a99"), "pitch": ("s", "#c0392b"), "bending": ("^", "#2e8b57")}
 """Marker and colour of each carbody resonance frequency in Figs. 7–8."""
@@ -191,7 +196,7 @@ def plot_fig04(data: BogiePlaneData):
     >>> [ax.get_title()[:10] for ax in fig.axes]
     ['(a) bounce', '(b) pitch:']
     """
-    fig, ax = paper_figure(4, 1, 2, figsize=(7.0, 2.7))
+    fig, ax = paper_figure(4, 2, 1, figsize=(7.0, 4.6))
     lam = data.wavelength_m
     _draw_bogie(ax[0], data, "a", f"(a) bounce: $\\lambda$ = {lam['a']:.2f} m = $2a_b$")
     _draw_bogie(ax[1], data, "b", f"(b) pitch: $\\lambda$ = {lam['b']:.2f} m = $4a_b$")
@@ -431,7 +436,7 @@ _PANEL_TITLES = {
 
 
 def _velocity_panel(ax, data: FilteringVelocityData, equation: int) -> None:
-    ax.axhspan(20, 250, color="0.93", zorder=0)
+    ax.axhspan(*SIMULATION_SPEEDS_KMH, color="0.93", zorder=0)
     n_max = 0
     for name, f in data.freq.items():
         fam = data.families[name, equation]
@@ -443,6 +448,7 @@ def _velocity_panel(ax, data: FilteringVelocityData, equation: int) -> None:
         ax.text(n_max + 0.4, value, f"{value:g}", color=FREQUENCY_STYLE[name][1], fontsize=9, va="center")
     ax.set_title(_PANEL_TITLES[equation])
     ax.set_xlabel("n")
+    ax.xaxis.set_major_locator(MaxNLocator(integer=True))
     ax.set_ylabel("filtering velocity (km/h)")
     ax.set_xlim(-0.5, n_max + 2.0)
 
@@ -492,7 +498,9 @@ def plot_fig08(data: FilteringVelocityData):
 # -- marks on a speed axis ------------------------------------------------------------------------------------------
 
 
-def mark_filtering(ax, vehicle: Vehicle, f_hz: float, n_max: int = 15, speed_range_kmh=(20.0, 250.0)) -> None:
+def mark_filtering(
+    ax, vehicle: Vehicle, f_hz: float, n_max: int = 15, speed_range_kmh: tuple[float, float] = SIMULATION_SPEEDS_KMH
+) -> None:
     """Mark the filtering velocities of eqs. (28)–(31) at ``f_hz`` on an axis whose x is the speed in km/h.
 
     One row of ticks per equation along the top of the panel (labelled
