@@ -17,6 +17,7 @@ import numpy as np
 from matplotlib.ticker import MaxNLocator
 from numpy.typing import NDArray
 
+from railride._checks import KMH
 from railride.figures.base import PaperFigure
 from railride.geometric import PLANE_MOTIONS, FilterFamily, filtering_velocities, plane_inputs, wheelset_phases
 from railride.paper import PAPER_ITEMS, published_values, resonance_frequencies
@@ -148,7 +149,7 @@ def fig04_data(vehicle: Vehicle, f_hz: float | None = None) -> BogiePlaneData:
     x = np.linspace(-2 * vehicle.a_b, 2 * vehicle.a_b, 400)
     rail, plane, wheels, wavelength = {}, {}, {}, {}
     for panel, speed in speeds.items():
-        wavelength[panel] = speed / 3.6 / f
+        wavelength[panel] = speed * KMH / f  # lambda = V / f
         phase_x = wheelset_phases(x + vehicle.a_c, f, speed)  # the rail under each x, as a wheelset there
         phase_w = wheelset_phases(vehicle, f, speed)[:2]
         start = -float(np.angle(plane_inputs(vehicle, f, speed)[left[panel]]))
