@@ -244,6 +244,20 @@ def _plane_sketch_data(vehicle: Vehicle, kind: str) -> PlaneSketchData:
 def fig05_data(vehicle: Vehicle) -> PlaneSketchData:
     """Data of Fig. 5: symmetrical and antisymmetrical bounce of the two bogie planes.
 
+    Parameters
+    ----------
+    vehicle : Vehicle
+        Supplies the wheelset offsets and the carbody length.
+
+    Returns
+    -------
+    PlaneSketchData
+
+    Raises
+    ------
+    TypeError
+        If ``vehicle`` is not a Vehicle.
+
     Examples
     --------
     >>> fig05_data(PAPER_VEHICLE).patterns
@@ -254,6 +268,20 @@ def fig05_data(vehicle: Vehicle) -> PlaneSketchData:
 
 def fig06_data(vehicle: Vehicle) -> PlaneSketchData:
     """Data of Fig. 6: symmetrical and antisymmetrical pitch of the two bogie planes.
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+        Supplies the wheelset offsets and the carbody length.
+
+    Returns
+    -------
+    PlaneSketchData
+
+    Raises
+    ------
+    TypeError
+        If ``vehicle`` is not a Vehicle.
 
     Examples
     --------
@@ -415,7 +443,25 @@ def fig07_data(vehicle: Vehicle, freq: dict[str, float] | None = None, n_max: in
 def fig08_data(vehicle: Vehicle, freq: dict[str, float] | None = None, n_max: int = 15) -> FilteringVelocityData:
     """Data of Fig. 8: the carbody-wheelbase velocities of eqs. (30) and (31) at the resonance frequencies.
 
-    Parameters, Returns and Raises as :func:`fig07_data`.
+    Parameters
+    ----------
+    vehicle : Vehicle
+    freq : dict, optional
+        ``{"bounce": f, "pitch": f, "bending": f}`` [Hz]; default
+        :func:`~railride.paper.resonance_frequencies` of the vehicle.
+    n_max : int
+        Largest ``n`` (the paper: 15).
+
+    Returns
+    -------
+    FilteringVelocityData
+
+    Raises
+    ------
+    TypeError
+        If ``vehicle`` is not a Vehicle.
+    ValueError
+        If ``freq`` does not name the three frequencies, or as :func:`~railride.filtering_velocities`.
 
     Examples
     --------
