@@ -187,6 +187,11 @@ def _circle(center, radius, style, alpha):
 def plot_fig04(data: BogiePlaneData):
     """Fig. 4: (a) the plane only bounces (wheelbase one wavelength), (b) it only pitches (half a wavelength).
 
+    Parameters
+    ----------
+    data : BogiePlaneData
+        From :func:`fig04_data`.
+
     Returns
     -------
     matplotlib.figure.Figure
@@ -326,6 +331,11 @@ def _plot_planes(number: int, data: PlaneSketchData):
 def plot_fig05(data: PlaneSketchData):
     """Fig. 5: (a) symmetrical and (b) antisymmetrical bounce of the bogie planes, two instants.
 
+    Parameters
+    ----------
+    data : PlaneSketchData
+        From :func:`fig05_data`.
+
     Returns
     -------
     matplotlib.figure.Figure
@@ -340,6 +350,11 @@ def plot_fig05(data: PlaneSketchData):
 
 def plot_fig06(data: PlaneSketchData):
     """Fig. 6: (a) symmetrical and (b) antisymmetrical pitch of the bogie planes, two instants.
+
+    Parameters
+    ----------
+    data : PlaneSketchData
+        From :func:`fig06_data`.
 
     Returns
     -------
@@ -513,6 +528,11 @@ def _plot_velocities(number: int, data: FilteringVelocityData):
 def plot_fig07(data: FilteringVelocityData):
     """Fig. 7: eqs. (28) and (29) against ``n``, log speed axis; grey: 20–250 km/h; dotted: the text's bounds.
 
+    Parameters
+    ----------
+    data : FilteringVelocityData
+        From :func:`fig07_data`.
+
     Returns
     -------
     matplotlib.figure.Figure
@@ -528,6 +548,11 @@ def plot_fig07(data: FilteringVelocityData):
 
 def plot_fig08(data: FilteringVelocityData):
     """Fig. 8: eqs. (30) and (31) against ``n``, log speed axis; grey: 20–250 km/h; dotted: the text's values.
+
+    Parameters
+    ----------
+    data : FilteringVelocityData
+        From :func:`fig08_data`.
 
     Returns
     -------
