@@ -26,7 +26,7 @@ from scipy.signal import find_peaks
 from railride._checks import positive_array
 from railride.geometric import FilterFamily
 
-__all__ = ["Minima", "FilterMatch", "local_minima", "match_filtering_velocities"]
+__all__ = ["Minima", "FilterMatch", "PeakDip", "local_minima", "match_filtering_velocities", "dip_between_peaks"]
 
 
 @dataclass(frozen=True)
@@ -181,3 +181,84 @@ def match_filtering_velocities(speeds_kmh: ArrayLike, families: Sequence[FilterF
         j = int(np.argmin(np.abs(pred - s)))
         out.append(FilterMatch(float(s), float(pred[j]), int(eq[j]), int(nn[j]), float(ff[j]), float(s - pred[j])))
     return tuple(out)
+
+
+@dataclass(frozen=True)
+class PeakDip:
+    """The two highest peaks of a sampled curve in a window and the lowest sample between them.
+
+    Attributes
+    ----------
+    x_peaks : tuple of float
+        Positions of the two peaks, in increasing ``x``.
+    y_peaks : tuple of float
+        Their values.
+    x_dip : float
+        Position of the lowest sample between them.
+    ratio : float
+        Its value over the lower of the two peaks (1 would be no dip at all).
+    """
+
+    x_peaks: tuple[float, float]
+    y_peaks: tuple[float, float]
+    x_dip: float
+    ratio: float
+
+
+def dip_between_peaks(x: ArrayLike, y: ArrayLike, lo: float, hi: float) -> PeakDip | None:
+    """How deep a sampled curve falls between its two highest local maxima inside ``lo < x < hi``.
+
+    Used on an acceleration PSD to tell a deep filtering notch between the
+    bounce and the pitch peak from a shallow saddle.
+
+    Parameters
+    ----------
+    x, y : array_like, shape (n,)
+        Samples, ``x`` strictly increasing, all finite, ``y > 0``.
+    lo, hi : float
+        The open window searched, ``lo < hi``.
+
+    Returns
+    -------
+    PeakDip or None
+        ``None`` if the window holds fewer than two strict local maxima (there
+        is no pair of peaks to compare).
+
+    Raises
+    ------
+    ValueError
+        If the arrays are not one-dimensional of equal length, not finite,
+        ``x`` is not increasing, ``y`` is not positive, or ``lo >= hi``.
+
+    Examples
+    --------
+    >>> x = np.linspace(0.0, 3.0, 301)
+    >>> y = 1.5 + np.cos(2 * np.pi * x)  # maxima at x = 1 and 2, minimum 0.5 at x = 1.5
+    >>> d = dip_between_peaks(x, y, 0.5, 2.5)
+    >>> round(d.x_dip, 3), round(d.ratio, 3)
+    (1.5, 0.2)
+    """
+    xa, ya = np.asarray(x, dtype=float), np.asarray(y, dtype=float)
+    if xa.ndim != 1 or ya.ndim != 1 or xa.size != ya.size:
+        raise ValueError(f"x and y must be one-dimensional of equal length, got shapes {xa.shape} and {ya.shape}")
+    if not (np.all(np.isfinite(xa)) and np.all(np.isfinite(ya))):
+        raise ValueError("x and y must be finite")
+    if np.any(np.diff(xa) <= 0):
+        raise ValueError("x must be strictly increasing")
+    if np.any(ya <= 0):
+        raise ValueError("y must be > 0")
+    if not float(lo) < float(hi):
+        raise ValueError(f"the window must have lo < hi, got ({lo!r}, {hi!r})")
+    inside = (xa > lo) & (xa < hi)
+    xw, yw = xa[inside], ya[inside]
+    peaks, _ = find_peaks(yw)
+    if peaks.size < 2:
+        return None
+    two = np.sort(peaks[np.argsort(yw[peaks])[-2:]])
+    dip = two[0] + int(np.argmin(yw[two[0] : two[1] + 1]))
+    return PeakDip(
+        x_peaks=(float(xw[two[0]]), float(xw[two[1]])),
+        y_peaks=(float(yw[two[0]]), float(yw[two[1]])),
+        x_dip=float(xw[dip]),
+        ratio=float(yw[dip] / yw[two].min()),
+    )

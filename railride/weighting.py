@@ -19,17 +19,64 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from scipy import signal
 
-from railride._checks import positive_array
+from railride._checks import band, positive_array, positive_scalar
 
-__all__ = ["WeightingConstants", "EN12299_WB", "weighting_wa", "weighting_wb", "weighting_wab", "weighting_gain"]
+__all__ = [
+    "WeightingConstants",
+    "EN12299_WB",
+    "PAPER_LITERAL_WB",
+    "weighting_wa",
+    "weighting_wb",
+    "weighting_wab",
+    "weighting_gain",
+    "GainPeak",
+    "gain_peak",
+]
 
 
 @dataclass(frozen=True)
 class WeightingConstants:
     """Constants of the EN 12299 vertical weighting ``W_b`` with its band limiting (Annex A numbering).
 
-    Frequencies in Hz. ``q1`` is shared by the high-pass at ``f1`` and the
-    low-pass at ``f2``; ``q2`` belongs to ``f4``, ``q3`` to ``f5``, ``q4`` to ``f6``.
+    Frequencies in Hz, quality factors and the gain ``k`` dimensionless. ``q1``
+    belongs to the high-pass at ``f1`` and, unless ``q_lowpass`` says otherwise,
+    to the low-pass at ``f2`` too; ``q2`` belongs to ``f4``, ``q3`` to ``f5``,
+    ``q4`` to ``f6``.
+
+    Attributes
+    ----------
+    f1, f2 : float
+        Corners of the band-limiting high-pass and low-pass of ``W_a`` (eq. 20) [Hz].
+    q1 : float
+        Quality factor of the high-pass at ``f1`` (EN 12299: 0.71 ≈ 1/√2, Butterworth).
+    f3, f4, q2 : float
+        Zero and poles (with their quality factor) of the acceleration–velocity transition of ``W_b`` (eq. 21).
+    f5, q3, f6, q4 : float
+        Zeros and poles of the upward step of ``W_b`` with their quality factors.
+    k : float
+        Static gain of ``W_b``.
+    q_lowpass : float or None
+        Quality factor of the low-pass at ``f2``. ``None`` (the default) means
+        ``q1``: in EN 12299 both band-limiting factors are second-order
+        Butterworth sections with the same ``Q``. The paper's eq. (20) prints
+        ``Q_2`` in the low-pass factor and then uses ``Q_2 = 0.63`` at ``f4`` in
+        eq. (21): read literally, the 100 Hz low-pass would have ``Q = 0.63``
+        (an erratum, see :data:`railride.paper.ERRATA`). ``q_lowpass=0.63``,
+        i.e. :data:`PAPER_LITERAL_WB`, expresses that literal reading so its
+        effect can be computed; a value stays attached to the low-pass even if
+        ``q1`` is changed later with :func:`dataclasses.replace`.
+
+    Raises
+    ------
+    ValueError
+        If a constant (or a given ``q_lowpass``) is not a finite number > 0.
+
+    Examples
+    --------
+    >>> WeightingConstants().lowpass_q == EN12299_WB.q1
+    True
+    >>> WeightingConstants(q_lowpass=0.63).lowpass_q
+    0.63
     """
 
     f1: float = 0.4
@@ -43,14 +90,27 @@ class WeightingConstants:
     f6: float = 4.0
     q4: float = 0.8
     k: float = 0.4
+    q_lowpass: float | None = None
 
     def __post_init__(self) -> None:
         for name, value in self.__dict__.items():
-            positive_array(name, value, "")
+            if name == "q_lowpass" and value is None:
+                continue
+            positive_scalar(name, value, "")
+
+    @property
+    def lowpass_q(self) -> float:
+        """Quality factor actually used for the low-pass at ``f2``: ``q_lowpass``, or ``q1`` when it is ``None``."""
+        return self.q1 if self.q_lowpass is None else self.q_lowpass
 
 
 EN12299_WB = WeightingConstants()
-"""EN 12299:2009 constants for vertical comfort (W_b), Q_1 = 0.71 ≈ 1/√2."""
+"""EN 12299:2009 constants for vertical comfort (W_b), Q_1 = 0.71 ≈ 1/√2 in both band-limiting factors."""
+
+PAPER_LITERAL_WB = WeightingConstants(q_lowpass=EN12299_WB.q2)
+"""The paper's eq. (20) read literally: the 100 Hz low-pass of ``W_a`` with ``Q_2`` = 0.63 instead of ``Q_1``.
+
+Not the standard (see :class:`WeightingConstants`); kept to show how little the erratum matters."""
 
 
 def _quad(f_hz: float, q: float) -> NDArray[np.float64]:
@@ -60,14 +120,45 @@ def _quad(f_hz: float, q: float) -> NDArray[np.float64]:
 
 
 def weighting_wa(c: WeightingConstants = EN12299_WB) -> signal.TransferFunction:
-    """Band-limiting filter ``W_a`` (eq. 20): ``s² (2π f2)² / ([s² + …f1…][s² + …f2…])``."""
+    """Band-limiting filter ``W_a`` (eq. 20): ``s² (2π f2)² / ([s² + …f1…][s² + …f2…])``.
+
+    Parameters
+    ----------
+    c : WeightingConstants
+        The high-pass at ``c.f1`` takes ``c.q1``, the low-pass at ``c.f2`` takes ``c.lowpass_q``.
+
+    Returns
+    -------
+    scipy.signal.TransferFunction
+
+    Examples
+    --------
+    >>> wa = weighting_wa()
+    >>> len(wa.poles)
+    4
+    """
     num = np.array([(2 * np.pi * c.f2) ** 2, 0.0, 0.0])
-    den = np.polymul(_quad(c.f1, c.q1), _quad(c.f2, c.q1))
+    den = np.polymul(_quad(c.f1, c.q1), _quad(c.f2, c.lowpass_q))
     return signal.TransferFunction(num, den)
 
 
 def weighting_wb(c: WeightingConstants = EN12299_WB) -> signal.TransferFunction:
-    """Frequency weighting ``W_b`` (eq. 21), static gain ``K``."""
+    """Frequency weighting ``W_b`` (eq. 21), static gain ``K``.
+
+    Parameters
+    ----------
+    c : WeightingConstants
+        Constants (EN 12299 numbering: ``q2`` at ``f4``, ``q3`` at ``f5``, ``q4`` at ``f6``).
+
+    Returns
+    -------
+    scipy.signal.TransferFunction
+
+    Examples
+    --------
+    >>> round(float(weighting_gain(1e-4, "b")), 6)
+    0.4
+    """
     gain = 2 * np.pi * c.k * c.f4**2 * c.f6**2 / (c.f3 * c.f5**2)
     num = gain * np.polymul([1.0, 2 * np.pi * c.f3], _quad(c.f5, c.q3))
     den = np.polymul(_quad(c.f4, c.q2), _quad(c.f6, c.q4))
@@ -75,13 +166,53 @@ def weighting_wb(c: WeightingConstants = EN12299_WB) -> signal.TransferFunction:
 
 
 def weighting_wab(c: WeightingConstants = EN12299_WB) -> signal.TransferFunction:
-    """Vertical comfort weighting ``W_ab = W_a · W_b``."""
+    """Vertical comfort weighting ``W_ab = W_a · W_b`` (eq. 19).
+
+    Parameters
+    ----------
+    c : WeightingConstants
+
+    Returns
+    -------
+    scipy.signal.TransferFunction
+        The product of :func:`weighting_wa` and :func:`weighting_wb`.
+
+    Examples
+    --------
+    >>> len(weighting_wab().poles)
+    8
+    """
     wa, wb = weighting_wa(c), weighting_wb(c)
     return signal.TransferFunction(np.polymul(wa.num, wb.num), np.polymul(wa.den, wb.den))
 
 
 def weighting_gain(f_hz: ArrayLike, which: str = "ab", c: WeightingConstants = EN12299_WB) -> NDArray[np.float64]:
-    """Gain ``|H(i 2π f)|`` of ``W_a``, ``W_b`` or ``W_ab`` (``which`` = "a", "b", "ab")."""
+    """Gain ``|H(i 2π f)|`` of ``W_a``, ``W_b`` or ``W_ab``.
+
+    Parameters
+    ----------
+    f_hz : float or array
+        Frequencies [Hz], finite and > 0.
+    which : {"a", "b", "ab"}
+        The filter.
+    c : WeightingConstants
+        Its constants.
+
+    Returns
+    -------
+    ndarray
+        The gain, shape of ``f_hz``.
+
+    Raises
+    ------
+    ValueError
+        For an unknown ``which`` or a frequency that is not finite and > 0.
+
+    Examples
+    --------
+    >>> round(float(weighting_gain(100.0, "a", PAPER_LITERAL_WB)), 3)  # a low-pass has gain Q at its corner
+    0.63
+    """
     filters = {"a": weighting_wa, "b": weighting_wb, "ab": weighting_wab}
     if which not in filters:
         raise ValueError(f"unknown weighting {which!r}; expected one of 'a', 'b', 'ab'")
@@ -89,3 +220,100 @@ def weighting_gain(f_hz: ArrayLike, which: str = "ab", c: WeightingConstants = E
     tf = filters[which](c)
     _, h = signal.freqs(tf.num, tf.den, worN=2 * np.pi * np.atleast_1d(f))
     return np.abs(h).reshape(f.shape)
+
+
+@dataclass(frozen=True)
+class GainPeak:
+    """The maximum of a weighting gain and the band where the gain stays above a share of it.
+
+    Attributes
+    ----------
+    which : str
+        The filter ("a", "b" or "ab").
+    f_peak_hz : float
+        Frequency of the maximum gain [Hz].
+    gain : float
+        The maximum gain.
+    fraction : float
+        The share of the maximum that defines the band.
+    band_hz : tuple of float
+        ``(lower, upper)`` frequencies where the gain equals ``fraction · gain`` [Hz].
+    """
+
+    which: str
+    f_peak_hz: float
+    gain: float
+    fraction: float
+    band_hz: tuple[float, float]
+
+
+def gain_peak(
+    which: str = "ab",
+    c: WeightingConstants = EN12299_WB,
+    *,
+    fraction: float = 0.9,
+    f_range_hz: tuple[float, float] = (0.1, 400.0),
+) -> GainPeak:
+    """Where a weighting is most sensitive: its maximum gain and the band above ``fraction`` of it.
+
+    The maximum is located on a logarithmic grid of ``f_range_hz`` and refined
+    by a bounded scalar search between the neighbouring nodes; the band edges
+    are the roots of ``|H| − fraction · max |H|`` on either side (Brent's method).
+
+    Parameters
+    ----------
+    which : {"a", "b", "ab"}
+        The filter (see :func:`weighting_gain`).
+    c : WeightingConstants
+        Its constants.
+    fraction : float
+        Share of the maximum gain that bounds the band, 0 < fraction < 1.
+    f_range_hz : tuple of float
+        Frequencies searched [Hz].
+
+    Returns
+    -------
+    GainPeak
+
+    Raises
+    ------
+    ValueError
+        If ``fraction`` is not in (0, 1), the range is not a band, or the gain
+        above ``fraction`` of its maximum is not one band strictly inside the range.
+
+    Examples
+    --------
+    >>> peak = gain_peak("ab")
+    >>> round(peak.gain, 3), round(peak.f_peak_hz, 1), tuple(round(f, 2) for f in peak.band_hz)
+    (1.057, 8.4, (4.94, 14.86))
+    """
+    from scipy.optimize import brentq, minimize_scalar
+
+    share = positive_scalar("fraction", fraction, "")
+    if share >= 1:
+        raise ValueError(f"fraction must be < 1, got {fraction!r}")
+    lo, hi = band("search", *f_range_hz)
+    f = np.geomspace(lo, hi, 4001)
+    g = weighting_gain(f, which, c)
+    i = int(np.argmax(g))
+    if i in (0, f.size - 1):
+        raise ValueError(f"the gain of W_{which} has no interior maximum in {lo:g}–{hi:g} Hz")
+    best = minimize_scalar(
+        lambda x: -float(weighting_gain(np.exp(x), which, c)),
+        bounds=(np.log(f[i - 1]), np.log(f[i + 1])),
+        method="bounded",
+        options={"xatol": 1e-10},
+    )
+    f_peak, g_peak = float(np.exp(best.x)), float(-best.fun)
+    threshold = share * g_peak
+    above = np.flatnonzero(g >= threshold)
+    if above[0] == 0 or above[-1] == f.size - 1 or np.any(np.diff(above) != 1):
+        raise ValueError(
+            f"the gain of W_{which} above {share:g} of its maximum is not one band inside {lo:g}–{hi:g} Hz"
+        )
+
+    def excess(x: float) -> float:
+        return float(weighting_gain(x, which, c)) - threshold
+
+    edges = (brentq(excess, f[above[0] - 1], f[above[0]]), brentq(excess, f[above[-1]], f[above[-1] + 1]))
+    return GainPeak(which, f_peak, g_peak, share, (float(edges[0]), float(edges[1])))

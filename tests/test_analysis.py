@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from railride import PAPER_VEHICLE, filtering_velocities
-from railride.analysis import FilterMatch, local_minima, match_filtering_velocities
+from railride.analysis import FilterMatch, dip_between_peaks, local_minima, match_filtering_velocities
 from railride.geometric import FilterFamily
 
 
@@ -122,3 +122,35 @@ def test_match_filtering_velocities_rejects_bad_input_with_value_error(speeds, f
     fams = filtering_velocities(PAPER_VEHICLE, 1.17) if families is None else families
     with pytest.raises(ValueError):
         match_filtering_velocities(speeds, fams)
+
+
+def test_dip_between_two_cosine_peaks_is_at_the_trough_with_the_closed_form_depth():
+    # y = 1.5 + cos(2 pi x): maxima 2.5 at x = 1, 2; minimum 0.5 at x = 1.5, so the dip is 0.5 / 2.5 = 0.2
+    x = np.linspace(0.0, 3.0, 301)
+    d = dip_between_peaks(x, 1.5 + np.cos(2 * np.pi * x), 0.5, 2.5)
+    assert d.x_peaks == pytest.approx((1.0, 2.0)) and d.x_dip == pytest.approx(1.5)
+    assert d.ratio == pytest.approx(0.2, rel=1e-12)
+
+
+def test_dip_uses_the_two_highest_peaks_in_the_window_and_ignores_small_ripples():
+    x = np.linspace(0.0, 4.0, 4001)
+    peaks = np.exp(-((x - 1) ** 2) / 0.02) + 2 * np.exp(-((x - 3) ** 2) / 0.02)
+    y = peaks + 0.05 + 0.01 * np.exp(-((x - 2) ** 2) / 1e-3)
+    d = dip_between_peaks(x, y, 0.2, 3.8)
+    assert d.x_peaks == pytest.approx((1.0, 3.0), abs=2e-3)
+    assert d.ratio < 0.1  # the 0.01 ripple at x = 2 is not one of the two peaks
+
+
+def test_dip_is_none_without_two_peaks_in_the_window():
+    x = np.linspace(0.0, 3.0, 301)
+    assert dip_between_peaks(x, 1.5 + np.cos(2 * np.pi * x), 0.5, 1.4) is None
+
+
+@pytest.mark.parametrize(
+    ("x", "y", "window", "message"),
+    [([0, 1, 2], [1, 2], (0, 2), "equal length"), ([0, 2, 1], [1, 2, 1], (0, 2), "increasing"),
+     ([0, 1, 2], [1, -2, 1], (0, 2), "> 0"), ([0, 1, 2], [1, 2, 1], (2, 0), "lo < hi")],
+)
+def test_dip_refuses_malformed_curves(x, y, window, message):
+    with pytest.raises(ValueError, match=message):
+        dip_between_peaks(x, y, *window)

@@ -1,0 +1,211 @@
+"""Figures 2–3, Table 2 and the book tables of the comfort chapter, checked against independent sources."""
+
+import matplotlib
+
+matplotlib.use("Agg")
+
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import pytest  # noqa: E402
+from scipy.stats import norm  # noqa: E402
+
+import railride as rr  # noqa: E402
+from railride.figures import PAPER_FIGURES  # noqa: E402
+from railride.figures import comfort as fc  # noqa: E402
+from railride.paper import PAPER_ITEMS  # noqa: E402
+from railride.weighting import PAPER_LITERAL_WB  # noqa: E402
+
+V = rr.PAPER_VEHICLE
+OTHER = V.replace(carbody_mass=40.8e3, bending_damping_ratio=0.03)
+
+
+@pytest.fixture(autouse=True)
+def _close_figures():
+    yield
+    plt.close("all")
+
+
+
+# -- Table 2 --------------------------------------------------------------------------------------------------------
+def test_table_2_lists_the_five_classes_of_the_paper_in_order():
+    # Table 2 of the paper (EN 12299 / UIC 513), typed from the paper
+    cols = fc.table2_columns()
+    assert cols["ride comfort index"] == ["N_MV < 1", "1 ≤ N_MV < 2", "2 ≤ N_MV < 4", "4 ≤ N_MV < 5", "N_MV ≥ 5"]
+    assert cols["significance"] == ["very comfortable", "comfortable", "medium", "uncomfortable", "very uncomfortable"]
+
+
+def test_table_2_rows_agree_with_comfort_category_at_each_lower_bound():
+    for text, label in zip(*fc.table2_columns().values(), strict=True):
+        lower = 0.0 if text.startswith("N_MV <") else float(text.split()[-1] if "≥" in text else text.split()[0])
+        assert rr.comfort_category(lower) == label
+
+
+# -- Figs. 2 and 3 --------------------------------------------------------------------------------------------------
+def test_fig02_gains_equal_eqs_20_and_21_written_out():
+    d = fc.fig02_data(V)
+    s = 2j * np.pi * d.f_hz
+    w1, w2 = 2 * np.pi * 0.4, 2 * np.pi * 100.0
+    wa = s**2 * w2**2 / ((s**2 + w1 / 0.71 * s + w1**2) * (s**2 + w2 / 0.71 * s + w2**2))
+    np.testing.assert_allclose(d.gain_a, np.abs(wa), rtol=1e-10)
+    assert d.gain_b[0] == pytest.approx(0.4, rel=1e-3)  # W_b tends to K at low frequency
+    assert d.f_hz[0] == pytest.approx(0.1) and d.f_hz[-1] == pytest.approx(400.0)
+    assert len({v.size for v in d.columns().values()}) == 1
+
+
+def test_fig02_and_fig03_do_not_depend_on_the_vehicle():
+    for fn in (fc.fig02_data, fc.fig03_data):
+        a, b = fn(V).columns(), fn(OTHER).columns()
+        assert all(np.array_equal(a[k], b[k]) for k in a)
+
+
+def test_fig03_gain_is_the_product_of_the_two_gains_of_fig02():
+    np.testing.assert_allclose(fc.fig03_data(V).gain_ab, fc.fig02_data(V).gain_a * fc.fig02_data(V).gain_b, rtol=1e-10)
+
+
+def test_fig03_band_follows_the_weighting_it_is_given():
+    std, lit = fc.fig03_data(V), fc.fig03_data(V, weighting=PAPER_LITERAL_WB)
+    assert lit.peak.band_hz[1] < std.peak.band_hz[1]  # a lower low-pass Q trims the top of the band
+    assert lit.peak.gain < std.peak.gain
+
+
+def test_fig02_and_fig03_are_registered_for_reproduce_under_the_paper_titles():
+    for key, item in (("fig02", "fig-2"), ("fig03", "fig-3")):
+        fig_def = PAPER_FIGURES[key]
+        assert fig_def.key == key and fig_def.title == PAPER_ITEMS[item]
+        fig = fig_def.plot(fig_def.data(V))  # the data callable works with the vehicle alone
+        assert isinstance(fig, matplotlib.figure.Figure)
+
+
+def test_plots_have_the_expected_labelled_axes():
+    fig2 = fc.plot_fig02(fc.fig02_data(V))
+    assert len(fig2.axes) == 2 and all(ax.get_ylabel() for ax in fig2.axes)
+    assert fig2.axes[1].get_xlabel() == "frequency f (Hz)" and fig2.axes[0].get_xscale() == "log"
+    fig3 = fc.plot_fig03(fc.fig03_data(V))
+    assert len(fig3.axes) == 1 and fig3.axes[0].get_ylabel() and fig3.axes[0].get_legend() is not None
+    assert tuple(fig2.get_size_inches()) == (7, 5.6) and tuple(fig3.get_size_inches()) == (7, 3.6)
+
+
+@pytest.mark.parametrize("fn", [fc.fig02_data, fc.fig03_data, fc.reference_points_columns, fc.weighted_psd_data])
+def test_figure_data_refuses_something_that_is_not_a_vehicle(fn):
+    with pytest.raises(TypeError, match="vehicle"):
+        fn("Table 1")
+
+
+def test_figure_data_refuses_a_bad_number_of_points_or_weighting():
+    with pytest.raises(ValueError, match="n_points"):
+        fc.fig02_data(V, n_points=1)
+    with pytest.raises(TypeError, match="weighting"):
+        fc.fig03_data(V, weighting="EN 12299")
+
+
+# -- the book's tables ----------------------------------------------------------------------------------------------
+def test_weighting_constants_table_shows_the_low_pass_quality_factor_in_use():
+    std = dict(zip(*(fc.weighting_constants_columns()[k] for k in ("field", "value")), strict=True))
+    lit = dict(zip(*(fc.weighting_constants_columns(PAPER_LITERAL_WB)[k] for k in ("field", "value")), strict=True))
+    assert std["q_lowpass"] == std["q1"] == 0.71 and lit["q_lowpass"] == 0.63
+    assert {k: v for k, v in std.items() if k != "q_lowpass"} == {
+        "f1": 0.4, "q1": 0.71, "f2": 100.0, "f3": 16.0, "f4": 16.0, "q2": 0.63, "f5": 2.5, "q3": 0.8,
+        "f6": 4.0, "q4": 0.8, "k": 0.4,
+    }  # EN 12299:2009 Annex A
+
+
+def test_reference_points_sit_at_the_centre_and_above_the_bogie_pivots_with_the_free_free_shape():
+    cols = fc.reference_points_columns(V)
+    assert cols["point"] == ["C", "B1", "B2"]
+    assert cols["x from rear end (m)"] == [13.0, 22.5, 3.5]  # L_c = 26 m, 2 a_c = 19 m (Table 1)
+    assert cols["x − L_c/2 (m)"] == [0.0, 9.5, -9.5]
+    # eq. (8) written out with the first free-free root beta L = 4.730040744862704 (Blevins, table 8-1)
+    bl, length = 4.730040744862704, 26.0
+    r = (np.sin(bl) - np.sinh(bl)) / (np.cos(bl) - np.cosh(bl))
+    bx = bl / length * np.array([13.0, 22.5, 3.5])
+    shape = np.sin(bx) + np.sinh(bx) - r * (np.cos(bx) + np.cosh(bx))
+    np.testing.assert_allclose(cols["X_c(x) (–)"], shape, rtol=1e-9)
+    assert cols["X_c(x) (–)"][1] == pytest.approx(cols["X_c(x) (–)"][2], rel=1e-12)  # symmetric mode
+
+
+def test_index_classes_give_each_point_its_index_and_its_class():
+    ci = rr.comfort_index(OTHER, 180.0, "high")
+    cols = fc.index_classes_columns(ci)
+    assert cols["N_MVZ"] == [ci.C, ci.B1, ci.B2]
+    assert cols["class"] == [rr.comfort_category(x) for x in cols["N_MVZ"]]
+    with pytest.raises(ValueError, match="single speed"):
+        fc.index_classes_columns(rr.comfort_index(V, [100.0, 200.0]))
+    with pytest.raises(TypeError, match="ComfortIndex"):
+        fc.index_classes_columns({"C": 1.0})
+
+
+@pytest.mark.parametrize("vehicle", [V, OTHER], ids=["table1", "heavier"])
+def test_squares_of_the_index_over_the_two_halves_of_the_band_add_up_to_the_whole(vehicle):
+    cols = fc.band_split_columns(vehicle, 250.0, "low")
+    for p in ("B1", "B2"):
+        low, high, whole = cols[f"N_MVZ² at {p}"]
+        assert low + high == pytest.approx(whole, rel=1e-12)
+        default = getattr(rr.comfort_index(vehicle, 250.0, "low"), p) ** 2  # on its own grid: equal to 0.1 %
+        assert whole == pytest.approx(default, rel=1e-3)
+
+
+def test_band_split_refuses_a_split_outside_the_band():
+    with pytest.raises(ValueError, match="split_hz"):
+        fc.band_split_columns(V, split_hz=25.0)
+
+
+def test_grid_convergence_is_second_order_and_converged_at_the_default_spacing():
+    g = fc.grid_convergence(V)
+    d = fc.default_grid_spacing()
+    np.testing.assert_allclose(g.df_hz, [2 * d, d, d / 2, d / 4])
+    change = g.max_change_pct()
+    # the trapezoid rule is second order: halving the spacing divides the change by about 4 (at least 3)
+    assert np.all(change[:-1] / change[1:] > 3.0)
+    assert change[1] < 0.05  # from the default to half of it: under 0.05 %
+    assert list(g.columns())[:4] == ["df_hz", "N_MV_C_20kmh", "N_MV_B1_20kmh", "N_MV_B2_20kmh"]
+
+
+def test_grid_convergence_needs_two_spacings():
+    with pytest.raises(ValueError, match="two spacings"):
+        fc.grid_convergence(V, spacings_hz=[0.04])
+
+
+def test_default_grid_spacing_is_the_largest_step_of_the_default_grid():
+    assert np.diff(rr.comfort_grid()).max() == pytest.approx(fc.default_grid_spacing(), rel=1e-6)
+    assert fc.default_grid_spacing() <= rr.comfort.MAX_DF_HZ
+
+
+def test_literal_reading_equals_scaling_the_transfer_by_the_ratio_of_the_low_pass_gains():
+    # second route (the book's former one): W_b is unchanged, so the literal reading multiplies the response
+    # by the ratio of the two low-pass factors of eq. (20), written out here
+    cols = fc.literal_reading_columns(OTHER, 200.0, "high")
+    tr = rr.point_transfer(OTHER, rr.comfort_grid())
+    r = tr.f_hz / 100.0
+    ratio = np.sqrt((1 - r**2) ** 2 + (r / 0.71) ** 2) / np.sqrt((1 - r**2) ** 2 + (r / 0.63) ** 2)
+    scaled = rr.PointTransfer(f_hz=tr.f_hz, h=tr.h * ratio, a_c=tr.a_c, a_b=tr.a_b)
+    ci = rr.comfort_index(scaled, 200.0, "high")
+    np.testing.assert_allclose(cols["N_MVZ (eq. 20 literal)"], [ci.C, ci.B1, ci.B2], rtol=1e-9)
+    std, lit = np.array(cols["N_MVZ (EN 12299)"]), np.array(cols["N_MVZ (eq. 20 literal)"])
+    np.testing.assert_allclose(cols["change (%)"], 100 * (lit / std - 1), rtol=1e-12)
+
+
+# -- the weighted PSD -----------------------------------------------------------------------------------------------
+@pytest.mark.parametrize("vehicle", [V, OTHER], ids=["table1", "heavier"])
+def test_area_under_the_weighted_psd_gives_the_comfort_index(vehicle):
+    d = fc.weighted_psd_data(vehicle, speed_kmh=160.0, track="high")
+    ci = rr.comfort_index(rr.point_transfer(vehicle, d.f_hz), 160.0, "high")
+    for k, p in enumerate(rr.POINTS):
+        inside = d.in_band[k]
+        area = np.trapezoid(d.weighted[k][inside], 2 * np.pi * d.f_hz[inside])  # second route: numpy's trapezoid
+        assert 6 * norm.ppf(0.95) * np.sqrt(area / np.pi) == pytest.approx(getattr(ci, p), rel=1e-10)
+    assert d.f_hz[d.in_band[0]][-1] == pytest.approx(10.0) and d.f_hz[d.in_band[1]][-1] == pytest.approx(20.0)
+
+
+def test_weighted_psd_plot_has_one_labelled_row_per_point():
+    d = fc.weighted_psd_data(V)
+    fig = fc.plot_weighted_psd(d)
+    assert [ax.get_title() for ax in fig.axes] == ["point C", "point B1", "point B2"]
+    assert all(ax.get_ylabel() for ax in fig.axes) and fig.axes[-1].get_xlabel() == "frequency f (Hz)"
+    assert tuple(fig.get_size_inches()) == (7, 7.5)
+    cols = d.columns()
+    assert len({np.size(v) for v in cols.values()}) == 1 and "weighted_psd_B2_m2s4_per_rads" in cols
+
+
+def test_weighted_psd_refuses_several_speeds():
+    with pytest.raises(ValueError, match="single speed"):
+        fc.weighted_psd_data(V, speed_kmh=[100.0, 200.0])
