@@ -787,7 +787,7 @@ def plot_weighted_psd(data: WeightedPsdData):
         ax.set_ylabel("PSD ((m/s²)²/(rad/s))")
     top = 2.0 * float(data.psd.max())
     axes[0].set_ylim(top * 2e-7, top)
-    axes[0].legend(loc="lower left")
+    axes[0].legend(loc="upper right")
     axes[-1].set_xlabel("frequency f (Hz)")
     axes[-1].set_xlim(float(data.f_hz[0]), float(data.f_hz[-1]))
     return fig
