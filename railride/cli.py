@@ -15,6 +15,7 @@ from typing import NoReturn
 from railride.comfort import DEFAULT_BANDS_HZ, comfort_category, comfort_index
 from railride.geometric import filtering_velocities
 from railride.modal import modes
+from railride.response import POINTS
 from railride.track import TRACK_QUALITY
 from railride.vehicle import PAPER_VEHICLE, Vehicle, vehicle_from_file
 
@@ -31,6 +32,8 @@ def _vehicle(path: str | None) -> Vehicle:
 
 
 def _cmd_comfort(args: argparse.Namespace) -> str:
+    if args.method != "gaussian" or args.index != "nmv" or args.seed is not None:
+        return _cmd_comfort_beyond(args)
     vehicle = _vehicle(args.vehicle)
     ci = comfort_index(vehicle, args.speed, args.track)
     values = ci.as_dict()
@@ -47,6 +50,41 @@ def _cmd_comfort(args: argparse.Namespace) -> str:
         )
     lines = [f"N_MVZ at {args.speed:g} km/h, {args.track}-quality track (EN 12299 partial index, eqs. 26-27)"]
     lines += [f"  {k:3s} {v:6.3f}  {comfort_category(v)}" for k, v in values.items()]
+    return "\n".join(lines)
+
+
+def _cmd_comfort_beyond(args: argparse.Namespace) -> str:
+    """``--method standard`` (EN 12299 time-domain method) and ``--index sperling`` (W_z)."""
+    from railride.sperling import sperling_index
+    from railride.standard import standard_comfort_index
+
+    if args.index == "sperling" and args.method != "gaussian":
+        raise ValueError("--index sperling is computed from the PSD; it takes no --method")
+    if args.seed is not None and args.method != "standard":
+        raise ValueError("--seed applies to --method standard only")
+    vehicle = _vehicle(args.vehicle)
+    if args.index == "sperling":
+        wz = sperling_index(vehicle, args.speed, args.track)
+        values, label = wz.as_dict(), "W_z"
+        extra = {"band_hz": list(wz.band_hz)}
+        title = f"Sperling's W_z at {args.speed:g} km/h, {args.track}-quality track (vertical)"
+    else:
+        res = standard_comfort_index(vehicle, args.speed, args.track, seed=0 if args.seed is None else args.seed)
+        values, label = res.as_dict(), "N_MV"
+        extra = {
+            "method": "standard",
+            "seed": res.seed,
+            "duration_s": res.duration_s,
+            "weighted_rms": dict(zip(POINTS, res.rms[0].tolist(), strict=True)),
+            "spectral_sigma_same_band": dict(zip(POINTS, res.sigma.tolist(), strict=True)),
+            "band_hz": list(res.band_hz),
+        }
+        title = (f"N_MV by the EN 12299 standard method (6 x P95 of 5-s rms, {res.duration_s:g} s, seed {res.seed}) "
+                 f"at {args.speed:g} km/h, {args.track}-quality track")
+    if args.json:
+        doc = {label: values, "speed_kmh": args.speed, "track": args.track, **extra, "vehicle": vehicle.as_dict()}
+        return json.dumps(doc, indent=2, allow_nan=False)
+    lines = [title] + [f"  {k:3s} {v:6.3f}" for k, v in values.items()]
     return "\n".join(lines)
 
 
@@ -99,6 +137,11 @@ def _parser() -> _Parser:
     p = sub.add_parser("comfort", parents=[common], help="partial comfort index N_MVZ at C, B1, B2")
     p.add_argument("--speed", type=float, required=True, metavar="KMH", help="running speed in km/h")
     p.add_argument("--track", default="low", help=f"track quality: {' or '.join(TRACK_QUALITY)} (default low)")
+    p.add_argument("--method", choices=("gaussian", "standard"), default="gaussian",
+                   help="gaussian: eqs. 26-27 (default); standard: EN 12299 time-domain method, 6 x P95 of 5-s rms")
+    p.add_argument("--seed", type=int, default=None, metavar="N", help="track realisation seed, >= 0 (standard method)")
+    p.add_argument("--index", choices=("nmv", "sperling"), default="nmv",
+                   help="nmv: comfort index N_MV (default); sperling: Sperling's ride index W_z")
     p.set_defaults(run=_cmd_comfort)
 
     p = sub.add_parser("modes", parents=[common], help="natural frequencies and damping ratios")

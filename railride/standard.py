@@ -1,0 +1,691 @@
+"""The EN 12299 standard method in the time domain: N_MV = 6 a_P95 from 5-s rms values.
+
+The paper evaluates comfort with a Gaussian shortcut, ``N_MVZ = 6 Phi⁻¹(0.95) sigma``
+(eqs. 26–27). EN 12299 defines the index differently: the weighted
+carbody acceleration is recorded over a 5-minute zone, its rms is taken over each
+of the 60 consecutive 5-s windows, and ``N_MV = 6 a_P95`` with ``a_P95`` the 95th
+percentile of those 60 values. This module computes that definition directly:
+
+1. **Track.** A seeded realisation of the irregularity of eq. (2), periodic over the
+   record: ``eta(t) = sum_k Re(c_k exp(i omega_k t))`` at the frequencies
+   ``f_k = k / T`` (``T`` the record length) up to ``f_max_hz``. In the paper's
+   convention (``sigma² = (1/pi) ∫ G d omega``, :mod:`railride.track`) the one-sided
+   PSD per Hz is ``2 G``, so ``E|c_k|² = 2 · 2G(omega_k) · Δf``; the coefficients are
+   circular complex Gaussian (a stationary Gaussian process), or of fixed modulus and
+   random phase (``random_amplitudes=False``).
+2. **Wheelsets.** ``z_wj(t) = eta(V t + d_j)`` (eq. 1) with ``d_j`` =
+   :attr:`Vehicle.wheelset_offsets`: an exact fractional delay, the phase factor
+   ``exp(i omega_k d_j / V)`` on each line. The input velocities are ``i omega_k``
+   times the same spectrum (exact, no numerical differentiation).
+3. **Vehicle.** The 7-DOF equations ``M p'' + C p' + K p = P z_w' + R z_w`` (eq. 17)
+   as a state space with state ``(p, p')`` and inputs ``(z_w, z_w')``, discretised
+   exactly for inputs that are linear between samples (first-order hold,
+   :func:`scipy.signal.cont2discrete`; a zero-order hold would delay the input by
+   half a sample, a phase error of ``pi f / fs``). The discrete system is
+   diagonalised, and each mode, a first-order recursion, runs through
+   :func:`scipy.signal.lfilter`. The record is the **periodic steady state**: the
+   track repeats with period ``T``, and the initial modal state is the one that
+   makes the response periodic too (closed form), so no run-in is discarded and no
+   transient remains.
+4. **Weighting.** ``W_ab`` (eqs. 20–21) as a digital filter: the bilinear transform
+   of the analog zeros, poles and gain, prewarped at ``prewarp_hz``, run as
+   second-order sections from the periodic state (the filter is first run over the
+   tail of the record, long enough for its slowest pole to decay below 1e-15).
+5. **Index.** 5-s rms values over the record, their 95th percentile
+   (:func:`percentile_95`), ``N_MV = 6 a_P95`` (the partial vertical index).
+
+The accuracy of the digitisation is stated, not assumed: with the defaults (400 Hz,
+prewarp 12 Hz) the digital ``W_ab`` is within 0.4 % of ``weighting_gain`` over
+0.4–20 Hz (:class:`DigitalWeighting` carries the measured maximum), and the hold
+attenuates a harmonic at ``f`` by ``sinc²(f / fs)`` (0.13 % at 8 Hz).
+"""
+
+from __future__ import annotations
+
+import numbers
+import sys
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+from scipy import linalg, signal
+
+import railride as rr
+from railride._checks import positive_scalar, speed_ms
+from railride.model import point_output_vectors, system_matrices
+from railride.track import temporal_psd, track_coefficient
+
+__all__ = [
+    "WINDOW_S",
+    "GAIN_CHECK_BAND_HZ",
+    "MAX_WEIGHTING_ERROR",
+    "DigitalWeighting",
+    "digital_weighting",
+    "WheelsetInputs",
+    "wheelset_inputs",
+    "DiscreteVehicle",
+    "discrete_vehicle",
+    "carbody_acceleration",
+    "apply_weighting",
+    "window_rms",
+    "percentile_95",
+    "weighted_sigma",
+    "StandardComfort",
+    "standard_comfort_index",
+]
+
+WINDOW_S = 5.0
+"""Length of the EN 12299 rms windows [s]."""
+GAIN_CHECK_BAND_HZ = (0.4, 20.0)
+"""Band over which the digital weighting is checked against the analog one [Hz]."""
+MAX_WEIGHTING_ERROR = 0.01
+"""Largest relative gain error of the digital W_ab accepted over :data:`GAIN_CHECK_BAND_HZ`."""
+_N_CHECK = 2000
+_DECAY = 1e-15  # a transient below this fraction of its initial value is gone
+
+
+def _whole(name: str, value: object, lo: int, hi: int | None = None) -> int:
+    """A Python/numpy integer in ``[lo, hi]``, or ``ValueError`` naming it (bool and float refused)."""
+    if isinstance(value, bool) or not isinstance(value, numbers.Integral):
+        raise ValueError(f"{name} must be a whole number, got {value!r}")
+    v = int(value)
+    if v < lo or (hi is not None and v > hi):
+        bound = f">= {lo}" if hi is None else f"from {lo} to {hi}"
+        raise ValueError(f"{name} must be {bound}, got {v!r}")
+    return v
+
+
+# --------------------------------------------------------------------------- weighting
+@dataclass(frozen=True)
+class DigitalWeighting:
+    """A digital ``W_ab`` and how far its gain is from the analog one.
+
+    Attributes
+    ----------
+    sos : ndarray, shape (n_sections, 6)
+        Second-order sections (:func:`scipy.signal.sosfilt`).
+    fs_hz : float
+        Sample rate [Hz].
+    prewarp_hz : float
+        Frequency at which the bilinear map is exact [Hz].
+    max_gain_error : float
+        ``max |(|H_d| / |H_a|) − 1|`` over :data:`GAIN_CHECK_BAND_HZ` (2000 log-spaced points).
+    pole_radius : float
+        Largest pole modulus (how slowly the filter forgets its initial state).
+    """
+
+    sos: NDArray[np.float64]
+    fs_hz: float
+    prewarp_hz: float
+    max_gain_error: float
+    pole_radius: float
+
+
+def _analog_wab_zpk(c: rr.WeightingConstants) -> tuple[NDArray, NDArray, float]:
+    """Zeros, poles and gain of ``W_ab = W_a W_b`` (eqs. 20–21, EN 12299 numbering), in rad/s."""
+
+    def roots(f_hz: float, q: float) -> NDArray[np.complex128]:
+        w = 2 * np.pi * f_hz
+        return np.roots([1.0, w / q, w**2])
+
+    zeros = np.concatenate([[0.0, 0.0, -2 * np.pi * c.f3], roots(c.f5, c.q3)])
+    poles = np.concatenate([roots(c.f1, c.q1), roots(c.f2, c.q1), roots(c.f4, c.q2), roots(c.f6, c.q4)])
+    gain = (2 * np.pi * c.f2) ** 2 * 2 * np.pi * c.k * c.f4**2 * c.f6**2 / (c.f3 * c.f5**2)
+    return zeros, poles, gain
+
+
+def digital_weighting(
+    fs_hz: float = 400.0, *, prewarp_hz: float = 12.0, weighting: rr.WeightingConstants | None = None
+) -> DigitalWeighting:
+    """Design the digital ``W_ab`` by the bilinear transform with prewarping.
+
+    The analog ``W_ab`` has poles from 0.4 to 100 Hz; the bilinear map
+    ``s = 2 fs' (z − 1)/(z + 1)`` with ``fs' = pi f_p / tan(pi f_p / fs)`` is exact at
+    ``f_p`` and compresses the frequency axis elsewhere by ``tan``. The default
+    ``f_p`` = 12 Hz splits the warping error between the bottom and the top of the
+    0.4–20 Hz band (at 400 Hz: 0.39 % at most, against 0.61 % without prewarping).
+
+    Parameters
+    ----------
+    fs_hz : float
+        Sample rate [Hz], more than twice the 100 Hz low-pass of ``W_a``.
+    prewarp_hz : float
+        Prewarping frequency [Hz], below the Nyquist frequency.
+    weighting : WeightingConstants, optional
+        Constants of ``W_ab`` (default ``rr.EN12299_WB``).
+
+    Returns
+    -------
+    DigitalWeighting
+
+    Raises
+    ------
+    ValueError
+        If a frequency is not finite and positive, ``fs_hz`` is not above 200 Hz,
+        ``prewarp_hz`` is not below ``fs_hz / 2``, or the digital gain deviates from
+        ``weighting_gain`` by more than :data:`MAX_WEIGHTING_ERROR` over 0.4–20 Hz.
+
+    Examples
+    --------
+    >>> from railride.standard import digital_weighting
+    >>> w = digital_weighting(400.0)
+    >>> w.sos.shape, bool(w.max_gain_error < 0.005)
+    ((4, 6), True)
+    """
+    c = rr.EN12299_WB if weighting is None else weighting
+    if not isinstance(c, rr.WeightingConstants):
+        raise ValueError(f"weighting must be a WeightingConstants, got {type(c).__name__}")
+    fs = positive_scalar("fs_hz", fs_hz, "Hz")
+    fp = positive_scalar("prewarp_hz", prewarp_hz, "Hz")
+    if fs <= 2 * c.f2:
+        raise ValueError(f"fs_hz must be above twice the {c.f2:g} Hz low-pass of W_a, got {fs!r}")
+    if fp >= fs / 2:
+        raise ValueError(f"prewarp_hz must be below the Nyquist frequency {fs / 2:g} Hz, got {fp!r}")
+    z, p, k = _analog_wab_zpk(c)
+    zd, pd, kd = signal.bilinear_zpk(z, p, k, np.pi * fp / np.tan(np.pi * fp / fs))
+    sos = signal.zpk2sos(zd, pd, kd)
+    f = np.geomspace(*GAIN_CHECK_BAND_HZ, _N_CHECK)
+    _, h = signal.sosfreqz(sos, worN=f, fs=fs)
+    err = float(np.max(np.abs(np.abs(h) / rr.weighting_gain(f, "ab", c) - 1)))
+    if err > MAX_WEIGHTING_ERROR:
+        raise ValueError(
+            f"fs_hz = {fs:g} Hz is too low: the digital W_ab deviates from the analog one by "
+            f"{100 * err:.2f} % over 0.4-20 Hz (limit {100 * MAX_WEIGHTING_ERROR:g} %)"
+        )
+    return DigitalWeighting(sos, fs, fp, err, float(np.max(np.abs(pd))))
+
+
+def apply_weighting(a: ArrayLike, weighting: DigitalWeighting) -> NDArray[np.float64]:
+    """Filter periodic records ``a`` (last axis = time) with the digital ``W_ab``, in periodic steady state.
+
+    The filter state at the start is the one left by running it over the end of
+    the record (enough samples for the slowest pole to decay by 1e-15; the record
+    is repeated if it is shorter).
+    """
+    x = np.asarray(a, dtype=float)
+    n = x.shape[-1]
+    n_warm = int(np.ceil(np.log(_DECAY) / np.log(weighting.pole_radius)))
+    reps = -(-n_warm // n)
+    tail = np.concatenate([x] * reps, axis=-1)[..., -n_warm:] if reps > 1 else x[..., -n_warm:]
+    zi = np.zeros((weighting.sos.shape[0], *x.shape[:-1], 2))
+    _, zf = signal.sosfilt(weighting.sos, tail, axis=-1, zi=zi)
+    y, _ = signal.sosfilt(weighting.sos, x, axis=-1, zi=zf)
+    return y
+
+
+# --------------------------------------------------------------------------- track
+@dataclass(frozen=True)
+class WheelsetInputs:
+    """Track level and its rate under wheelsets 1–4, sampled over one period of the record.
+
+    Attributes
+    ----------
+    fs_hz : float
+        Sample rate [Hz]; sample ``n`` is at ``t = n / fs``.
+    z, z_dot : ndarray, shape (4, n)
+        ``z_wj(t)`` [m] and ``dz_wj/dt`` [m/s].
+    f_hz : ndarray, shape (n_lines,)
+        Frequencies of the spectral lines ``k / T`` [Hz].
+    coefficients : ndarray of complex, shape (n_lines,)
+        ``c_k`` of the irregularity seen by the carbody centre, ``eta(Vt) = Σ Re(c_k e^{i omega_k t})`` [m].
+    """
+
+    fs_hz: float
+    z: NDArray[np.float64]
+    z_dot: NDArray[np.float64]
+    f_hz: NDArray[np.float64]
+    coefficients: NDArray[np.complex128]
+
+
+def _record_samples(duration_s: object, fs_hz: object) -> tuple[float, float, int]:
+    dur = positive_scalar("duration_s", duration_s, "s")
+    fs = positive_scalar("fs_hz", fs_hz, "Hz")
+    n = int(round(dur * fs))
+    if abs(n - dur * fs) > 1e-6 * max(1.0, dur * fs):
+        raise ValueError(f"duration_s * fs_hz must be a whole number of samples, got {dur!r} s at {fs!r} Hz")
+    return dur, fs, n
+
+
+def _unit_draws(n_lines: int, seed: int, realisation: int, random_amplitudes: bool) -> NDArray[np.complex128]:
+    """Complex coefficients of unit mean square modulus, ``E|u|² = 2``, one per line."""
+    rng = np.random.default_rng([seed, realisation])
+    if random_amplitudes:
+        return rng.standard_normal(n_lines) + 1j * rng.standard_normal(n_lines)
+    return np.sqrt(2.0) * np.exp(2j * np.pi * rng.random(n_lines))
+
+
+def wheelset_inputs(
+    vehicle: rr.Vehicle,
+    speed_kmh: float,
+    track: str = "low",
+    *,
+    seed: int = 0,
+    realisation: int = 0,
+    duration_s: float = 300.0,
+    fs_hz: float = 400.0,
+    f_max_hz: float = 40.0,
+    random_amplitudes: bool = True,
+) -> WheelsetInputs:
+    """A seeded track realisation of eq. (2) under the four wheelsets (eq. 1), periodic over ``duration_s``.
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+        Supplies the wheelset offsets ``d_j``.
+    speed_kmh : float
+        Running speed [km/h].
+    track : {"low", "high"}
+        Track quality (eq. 2).
+    seed, realisation : int
+        The random numbers come from ``numpy.random.default_rng([seed, realisation])``
+        and depend on neither the speed nor the vehicle: realisation ``r`` uses the
+        same unit draws at every speed (common random numbers).
+    duration_s : float
+        Record length ``T`` [s]; the spectral lines are ``k / T``.
+    fs_hz : float
+        Sample rate [Hz].
+    f_max_hz : float
+        Highest line [Hz], below ``fs_hz / 2``.
+    random_amplitudes : bool
+        Gaussian coefficients (True) or fixed modulus with random phase (False);
+        with False the mean square of any linear response over the record equals
+        the discrete spectral sum exactly.
+
+    Returns
+    -------
+    WheelsetInputs
+
+    Raises
+    ------
+    ValueError
+        For a speed or frequency that is not finite and positive, an unknown track,
+        ``f_max_hz`` not below the Nyquist frequency, a record shorter than one
+        period of ``f_max``, or a non-integer sample count.
+
+    Examples
+    --------
+    >>> import railride as rr
+    >>> from railride.standard import wheelset_inputs
+    >>> w = wheelset_inputs(rr.PAPER_VEHICLE, 100.0, duration_s=10.0)
+    >>> w.z.shape
+    (4, 4000)
+    """
+    v = float(speed_ms(positive_scalar("speed_kmh", speed_kmh, "km/h")))
+    a = track_coefficient(track)
+    seed = _whole("seed", seed, 0)
+    realisation = _whole("realisation", realisation, 0)
+    dur, fs, n = _record_samples(duration_s, fs_hz)
+    fmax = positive_scalar("f_max_hz", f_max_hz, "Hz")
+    if fmax >= fs / 2:
+        raise ValueError(f"f_max_hz must be below the Nyquist frequency {fs / 2:g} Hz, got {fmax!r}")
+    k = np.arange(1, int(np.floor(fmax * dur + 1e-9)) + 1)
+    if k.size == 0:
+        raise ValueError(f"duration_s = {dur!r} s holds no spectral line up to f_max_hz = {fmax!r} Hz")
+    f = k / dur
+    omega = 2 * np.pi * f
+    g = temporal_psd(omega, np.array(v), a)  # paper convention, per rad/s
+    coef = np.sqrt(2 * g / dur) * _unit_draws(k.size, seed, realisation, bool(random_amplitudes))
+    d = np.asarray(vehicle.wheelset_offsets, dtype=float)
+    spec = np.zeros((4, n // 2 + 1), dtype=complex)
+    spec[:, k] = 0.5 * n * coef * np.exp(1j * np.outer(d / v, omega))  # z_wj(t) = eta(V t + d_j)
+    z = np.fft.irfft(spec, n=n, axis=-1)
+    spec[:, k] *= 1j * omega
+    z_dot = np.fft.irfft(spec, n=n, axis=-1)
+    return WheelsetInputs(fs, z, z_dot, f, coef)
+
+
+# --------------------------------------------------------------------------- vehicle
+@dataclass(frozen=True)
+class DiscreteVehicle:
+    """The exactly discretised (first-order hold) vehicle in modal form, outputs C, B1, B2.
+
+    One member per conjugate pair of discrete eigenvalues (``weight`` 2, the real
+    part is taken) and per real eigenvalue (``weight`` 1).
+
+    Attributes
+    ----------
+    fs_hz : float
+    eigenvalues : ndarray of complex, shape (m,)
+    input_rows : ndarray of complex, shape (m, 8)
+        Modal input map for ``(z_w, z_w')``.
+    output_cols : ndarray of complex, shape (3, m)
+        Carbody acceleration at C, B1, B2 per modal state (weights included).
+    feedthrough : ndarray, shape (3, 8)
+        Direct term of the held input.
+    """
+
+    fs_hz: float
+    eigenvalues: NDArray[np.complex128]
+    input_rows: NDArray[np.complex128]
+    output_cols: NDArray[np.complex128]
+    feedthrough: NDArray[np.float64]
+
+
+def discrete_vehicle(vehicle: rr.Vehicle, fs_hz: float = 400.0) -> DiscreteVehicle:
+    """Discretise eq. (17) exactly for piecewise-linear inputs and diagonalise it.
+
+    State ``x = (p, p')``, input ``u = (z_w, z_w')``:
+    ``x' = [[0, I], [−M⁻¹K, −M⁻¹C]] x + [[0, 0], [M⁻¹R, M⁻¹P]] u``; the
+    acceleration at the points is ``c · p''`` with the rows ``c`` of
+    :func:`railride.model.point_output_vectors`.
+
+    Raises
+    ------
+    ValueError
+        If ``fs_hz`` is not finite and positive, the vehicle has no damping (the
+        periodic steady state does not exist), or the discrete system is not
+        diagonalisable to working precision.
+
+    Examples
+    --------
+    >>> import railride as rr
+    >>> from railride.standard import discrete_vehicle
+    >>> dv = discrete_vehicle(rr.PAPER_VEHICLE)
+    >>> dv.eigenvalues.shape, bool(abs(dv.eigenvalues).max() < 1)
+    ((7,), True)
+    """
+    fs = positive_scalar("fs_hz", fs_hz, "Hz")
+    s = system_matrices(vehicle)
+    if not np.any(s.C):
+        raise ValueError("the vehicle has no damping at all: its periodic steady state does not exist")
+    n = s.M.shape[0]
+    minv = np.linalg.inv(s.M)
+    a = np.block([[np.zeros((n, n)), np.eye(n)], [-minv @ s.K, -minv @ s.C]])
+    b = np.block([[np.zeros((n, 8))], [minv @ s.R, minv @ s.P]])
+    out = point_output_vectors(vehicle)
+    c = out @ a[n:]
+    d = out @ b[n:]
+    ad, bd, cd, dd, _ = signal.cont2discrete((a, b, c, d), 1.0 / fs, method="foh")
+    lam, vec = linalg.eig(ad)
+    if np.linalg.cond(vec) > 1e8:
+        raise ValueError("the discretised vehicle is not diagonalisable to working precision")
+    if np.max(np.abs(lam)) >= 1.0:
+        raise ValueError("the vehicle has an undamped mode: its periodic steady state does not exist")
+    rows = np.linalg.solve(vec, bd)
+    cols = cd @ vec
+    real = np.abs(lam.imag) <= 1e-12 * np.abs(lam)
+    keep = real | (lam.imag > 0)
+    weight = np.where(real, 1.0, 2.0)[keep]
+    return DiscreteVehicle(fs, lam[keep], rows[keep], cols[:, keep] * weight, dd)
+
+
+def carbody_acceleration(model: DiscreteVehicle, inputs: WheelsetInputs) -> NDArray[np.float64]:
+    """Vertical carbody acceleration at C, B1, B2 [m/s²], periodic steady state, shape (3, n).
+
+    Each mode obeys ``xi[n+1] = lambda xi[n] + g[n]``, a first-order recursion run by
+    :func:`scipy.signal.lfilter`. A first pass from ``xi[0] = 0`` gives the state
+    ``xi[N]`` after one period; the periodic solution starts from
+    ``xi_p[0] = xi[N] / (1 − lambda^N)`` (then ``xi_p[N] = xi_p[0]``), and a second
+    pass runs from there.
+    """
+    if not isinstance(model, DiscreteVehicle) or not isinstance(inputs, WheelsetInputs):
+        raise ValueError("carbody_acceleration needs a DiscreteVehicle and WheelsetInputs")
+    if abs(model.fs_hz - inputs.fs_hz) > 1e-9 * model.fs_hz:
+        raise ValueError(f"sample rates differ: vehicle {model.fs_hz:g} Hz, inputs {inputs.fs_hz:g} Hz")
+    u = np.concatenate([inputs.z, inputs.z_dot])  # (8, n)
+    n = u.shape[1]
+    g = model.input_rows.real @ u + 1j * (model.input_rows.imag @ u)  # (m, n), real products
+    xi = np.empty_like(g)
+    for i, lam in enumerate(model.eigenvalues):
+        a = [1.0, -lam]
+        end = signal.lfilter([1.0], a, g[i])[-1]  # xi[N] from xi[0] = 0
+        xi[i, 0] = end / (1.0 - lam**n)  # periodic: xi[N] = xi[0]
+        xi[i, 1:] = signal.lfilter([1.0], a, g[i, :-1], zi=[lam * xi[i, 0]])[0]
+    return (model.output_cols @ xi).real + model.feedthrough @ u
+
+
+# --------------------------------------------------------------------------- statistics
+def window_rms(a: ArrayLike, fs_hz: float, window_s: float = WINDOW_S) -> NDArray[np.float64]:
+    """RMS over consecutive, non-overlapping windows of ``window_s`` (last axis = time).
+
+    Raises
+    ------
+    ValueError
+        If the record is not a whole number of windows, or a window is not a
+        whole number of samples.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from railride.standard import window_rms
+    >>> window_rms(np.r_[np.ones(10), 2 * np.ones(10)], fs_hz=2.0)
+    array([1., 2.])
+    """
+    x = np.asarray(a, dtype=float)
+    fs = positive_scalar("fs_hz", fs_hz, "Hz")
+    w = positive_scalar("window_s", window_s, "s")
+    m = int(round(w * fs))
+    if m < 1 or abs(m - w * fs) > 1e-6 * max(1.0, w * fs):
+        raise ValueError(f"window_s * fs_hz must be a whole number of samples, got {w!r} s at {fs!r} Hz")
+    if x.shape[-1] % m:
+        raise ValueError(
+            f"the record ({x.shape[-1]} samples) is not a whole number of {w:g}-s windows ({m} samples); "
+            "partial windows are not used by EN 12299"
+        )
+    return np.sqrt(np.mean(x.reshape(*x.shape[:-1], -1, m) ** 2, axis=-1))
+
+
+def percentile_95(values: ArrayLike, method: str = "linear") -> NDArray[np.float64] | float:
+    """95th percentile over the last axis.
+
+    The default ``"linear"`` interpolates between order statistics at rank
+    ``0.95 (n − 1)`` (Hyndman–Fan type 7, numpy's default): for the 60 windows of a
+    5-minute zone, ``x_(57) + 0.05 (x_(58) − x_(57))`` with ``x_(i)`` the ``i``-th
+    smallest. EN 12299 asks for the 95th percentile of the 60 values without
+    fixing the interpolation; any of :func:`numpy.percentile`'s methods can be
+    given (``"inverted_cdf"``: the 57th smallest value).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from railride.standard import percentile_95
+    >>> float(percentile_95(np.arange(1.0, 61.0)))
+    57.05
+    """
+    x = np.asarray(values, dtype=float)
+    if x.shape[-1] < 1 or not np.all(np.isfinite(x)):
+        raise ValueError("percentile_95 needs at least one value, all finite")
+    return np.percentile(x, 95.0, axis=-1, method=method)
+
+
+def weighted_sigma(
+    transfer: rr.PointTransfer, speed_kmh: ArrayLike, track: str = "low", *, band_hz: tuple[float, float]
+) -> NDArray[np.float64]:
+    """Spectral rms of the ``W_ab``-weighted acceleration at C, B1, B2 over ``band_hz`` [m/s²].
+
+    ``sqrt((1/pi) ∫ G_k |H_ab|² d omega)`` by the trapezoid rule on the transfer's
+    grid restricted to the band (its edges must be grid nodes); the same
+    integrand as eqs. (26)–(27) without the factor ``6 Phi⁻¹(0.95)``.
+    Shape ``speed.shape + (3,)``.
+    """
+    from railride.response import band_weights
+
+    w = band_weights(transfer.f_hz, *band_hz) * rr.weighting_gain(transfer.f_hz, "ab") ** 2
+    return np.sqrt(rr.acceleration_psd(transfer, speed_kmh, track) @ w / np.pi)
+
+
+# --------------------------------------------------------------------------- the index
+@dataclass(frozen=True)
+class StandardComfort:
+    """EN 12299 partial vertical index by the standard method, per speed and realisation.
+
+    Shapes: ``S`` is the shape of ``speed_kmh`` (``()`` for one speed), ``R`` the
+    number of realisations, ``W`` the number of 5-s windows.
+
+    Attributes
+    ----------
+    speed_kmh : float or ndarray, shape S
+    C, B1, B2 : ndarray, shape S + (R,)
+        ``N_MV = 6 a_P95`` at each point.
+    rms_5s : ndarray, shape S + (R, 3, W)
+        The 5-s rms values of the weighted acceleration [m/s²], points C, B1, B2.
+    rms : ndarray, shape S + (R, 3)
+        RMS of the weighted acceleration over the whole record [m/s²].
+    sigma : ndarray, shape S + (3,)
+        The spectral rms over the same band as the synthesis, ``band_hz`` [m/s²]:
+        the like-for-like check of ``rms``.
+    band_hz : tuple of float
+        Band of the synthesised track, first to last spectral line [Hz].
+    track, seed, duration_s, fs_hz : as given
+    weighting_error : float
+        Largest gain error of the digital ``W_ab`` over 0.4–20 Hz.
+    """
+
+    speed_kmh: float | NDArray[np.float64]
+    C: NDArray[np.float64]
+    B1: NDArray[np.float64]
+    B2: NDArray[np.float64]
+    rms_5s: NDArray[np.float64]
+    rms: NDArray[np.float64]
+    sigma: NDArray[np.float64]
+    band_hz: tuple[float, float]
+    track: str
+    seed: int
+    duration_s: float
+    fs_hz: float
+    weighting_error: float
+
+    def as_dict(self) -> dict[str, float | list[float]]:
+        """``{"C": …, "B1": …, "B2": …}``: a number for one realisation, else a list, per speed."""
+        out = {}
+        for k in rr.POINTS:
+            v = np.asarray(getattr(self, k))
+            out[k] = (v[..., 0] if v.shape[-1] == 1 else v).tolist()
+        return out
+
+
+def _progress(iterable, total: int, progress: bool | None):
+    show = (total > 1 and sys.stderr.isatty()) if progress is None else bool(progress)
+    if not show:
+        return iterable
+    from tqdm import tqdm
+
+    return tqdm(iterable, total=total, desc="standard method", unit="speed", file=sys.stderr)
+
+
+def standard_comfort_index(
+    vehicle: rr.Vehicle,
+    speed_kmh: ArrayLike,
+    track: str = "low",
+    *,
+    seed: int = 0,
+    duration_s: float = 300.0,
+    n_realisations: int = 1,
+    fs_hz: float = 400.0,
+    f_max_hz: float = 40.0,
+    random_amplitudes: bool = True,
+    progress: bool | None = None,
+) -> StandardComfort:
+    """Partial vertical comfort index ``N_MV = 6 a_P95`` at C, B1, B2 by the EN 12299 standard method.
+
+    See the module docstring for the steps. Unlike eqs. (26)–(27), the whole
+    weighted signal counts (the synthesised band is ``1/T`` to ``f_max_hz``; the
+    paper integrates 0.5–10 Hz at C and 0.5–20 Hz at B1, B2), and the 95th
+    percentile is that of the 5-s rms values, not ``Phi⁻¹(0.95)`` times the rms.
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+        The vehicle (Table 1).
+    speed_kmh : float or 1-D array
+        Running speed(s) [km/h].
+    track : {"low", "high"}
+        Track quality (eq. 2).
+    seed : int
+        Non-negative seed; realisation ``r`` draws from ``default_rng([seed, r])``,
+        the same numbers at every speed (common random numbers).
+    duration_s : float
+        Length of the zone [s]: at least 5 s and a whole number of 5-s windows
+        (EN 12299: 300 s, 60 windows).
+    n_realisations : int
+        Independent track realisations per speed (1 to 1000).
+    fs_hz, f_max_hz : float
+        Sample rate and highest synthesised frequency [Hz].
+    random_amplitudes : bool
+        Gaussian line amplitudes (True) or random phases only (False).
+    progress : bool or None
+        Show a tqdm progress bar over the speeds; ``None``: only for several
+        speeds and when stderr is a terminal.
+
+    Returns
+    -------
+    StandardComfort
+
+    Raises
+    ------
+    ValueError
+        For a vehicle that is not a ``Vehicle``, a speed that is not finite and
+        positive, an unknown track, a seed that is not a non-negative whole
+        number, a duration below 5 s or not a whole number of 5-s windows, a number
+        of realisations outside 1–1000, or a sample rate too low for the digital
+        weighting (see :func:`digital_weighting`).
+
+    Examples
+    --------
+    >>> import railride as rr
+    >>> from railride.standard import standard_comfort_index
+    >>> res = standard_comfort_index(rr.PAPER_VEHICLE, 250.0, duration_s=60.0)
+    >>> res.C.shape, res.rms_5s.shape
+    ((1,), (1, 3, 12))
+    """
+    if not isinstance(vehicle, rr.Vehicle):
+        raise ValueError(f"vehicle must be a Vehicle, got {type(vehicle).__name__}")
+    speeds = np.asarray(speed_kmh, dtype=float) if not isinstance(speed_kmh, str) else speed_kmh
+    if isinstance(speeds, str) or speeds.ndim > 1:
+        raise ValueError(f"speed_kmh must be a number or a one-dimensional array, got {speed_kmh!r}")
+    speed_ms(speeds)  # validates
+    track_coefficient(track)
+    seed = _whole("seed", seed, 0)
+    n_real = _whole("n_realisations", n_realisations, 1, 1000)
+    dur, fs, n = _record_samples(duration_s, fs_hz)
+    if dur < WINDOW_S - 1e-9:
+        raise ValueError(f"duration_s must be at least {WINDOW_S:g} s (one window), got {dur!r}")
+    if abs(dur / WINDOW_S - round(dur / WINDOW_S)) > 1e-9:
+        raise ValueError(
+            f"duration_s must be a whole number of {WINDOW_S:g}-s windows, got {dur!r} s "
+            "(EN 12299 uses no partial window)"
+        )
+    weighting = digital_weighting(fs)
+    model = discrete_vehicle(vehicle, fs)
+    flat = np.atleast_1d(speeds)
+    n_win = int(round(dur / WINDOW_S))
+    rms5 = np.empty((flat.size, n_real, 3, n_win))
+    rms = np.empty((flat.size, n_real, 3))
+    band = None
+    for i in _progress(range(flat.size), flat.size, progress):
+        for r in range(n_real):
+            inputs = wheelset_inputs(
+                vehicle, float(flat[i]), track, seed=seed, realisation=r, duration_s=dur, fs_hz=fs,
+                f_max_hz=f_max_hz, random_amplitudes=random_amplitudes,
+            )
+            aw = apply_weighting(carbody_acceleration(model, inputs), weighting)
+            rms5[i, r] = window_rms(aw, fs)
+            rms[i, r] = np.sqrt(np.mean(aw**2, axis=-1))
+            band = (float(inputs.f_hz[0]), float(inputs.f_hz[-1]))
+    assert band is not None
+    grid = _sigma_grid(band)
+    sigma = weighted_sigma(rr.point_transfer(vehicle, grid), flat, track, band_hz=band)
+    n_mv = 6.0 * percentile_95(rms5)  # (speeds, R, 3)
+    shape = speeds.shape
+    values = {k: n_mv[:, :, j].reshape(*shape, n_real) for j, k in enumerate(rr.POINTS)}
+    return StandardComfort(
+        speed_kmh=float(speeds) if speeds.ndim == 0 else speeds,
+        rms_5s=rms5.reshape(*shape, n_real, 3, n_win),
+        rms=rms.reshape(*shape, n_real, 3),
+        sigma=sigma.reshape(*shape, 3),
+        band_hz=band,
+        track=track,
+        seed=seed,
+        duration_s=dur,
+        fs_hz=fs,
+        weighting_error=weighting.max_gain_error,
+        **values,
+    )
+
+
+def _sigma_grid(band: tuple[float, float], df_hz: float = 0.01) -> NDArray[np.float64]:
+    """A grid over ``band`` with both edges as nodes and steps of at most ``df_hz`` (fine enough for the
+    2 % bending peak, half-width 0.16 Hz)."""
+    lo, hi = band
+    return np.linspace(lo, hi, int(np.ceil((hi - lo) / df_hz)) + 1)
+
