@@ -5,5 +5,6 @@ chapters:
   - file: book/comfort
   - file: book/filtering
   - file: book/results
+  - file: book/trust
   - file: book/rerun
   - file: book/references

@@ -49,6 +49,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from scipy import linalg, signal
+from scipy.stats import gamma
 
 import railride as rr
 from railride._checks import positive_scalar, speed_ms
@@ -70,6 +71,8 @@ __all__ = [
     "window_rms",
     "percentile_95",
     "weighted_sigma",
+    "WindowStatistics",
+    "window_statistics",
     "StandardComfort",
     "standard_comfort_index",
 ]
@@ -502,6 +505,83 @@ def weighted_sigma(
 
     w = band_weights(transfer.f_hz, *band_hz) * rr.weighting_gain(transfer.f_hz, "ab") ** 2
     return np.sqrt(rr.acceleration_psd(transfer, speed_kmh, track) @ w / np.pi)
+
+
+@dataclass(frozen=True)
+class WindowStatistics:
+    """Predicted scatter of the window mean square of a stationary Gaussian signal, from its spectrum.
+
+    Attributes
+    ----------
+    sigma : ndarray
+        RMS of the signal [m/s²].
+    cv_mean_square : ndarray
+        Coefficient of variation of the mean square over one window.
+    p95_over_sigma : ndarray
+        95 % quantile of the window rms over ``sigma``, with the mean square taken
+        Gamma-distributed with the exact mean and variance (Satterthwaite).
+    """
+
+    sigma: NDArray[np.float64]
+    cv_mean_square: NDArray[np.float64]
+    p95_over_sigma: NDArray[np.float64]
+
+
+def window_statistics(
+    transfer: rr.PointTransfer,
+    speed_kmh: ArrayLike,
+    track: str = "low",
+    *,
+    band_hz: tuple[float, float],
+    window_s: float = WINDOW_S,
+    q: float = 0.95,
+) -> WindowStatistics:
+    """How the 5-s rms values of the weighted acceleration scatter about sigma, from the spectrum alone.
+
+    For a zero-mean Gaussian signal with autocovariance ``R(tau)``, the mean square over
+    a window ``T`` has mean ``sigma²`` and variance
+    ``(4/T) ∫_0^T (1 − tau/T) R(tau)² d tau``; ``R(tau) = ∫ S(f) cos(2 pi f tau) df`` with
+    ``S = 2 G |H_ab|²`` the one-sided PSD per Hz of the weighted acceleration
+    (paper convention, :mod:`railride.track`). A Gamma law with that mean and
+    variance gives the quantile. This explains, without simulation, why
+    ``a_P95`` is far below ``Phi⁻¹(0.95) sigma``: the window rms scatters by
+    the square root of the narrow spread of an average over many periods, not
+    like one instantaneous Gaussian value.
+
+    Returns
+    -------
+    WindowStatistics
+        Arrays of shape ``speed.shape + (3,)``.
+
+    Raises
+    ------
+    ValueError
+        For an invalid band, window, quantile, speed or track.
+
+    Examples
+    --------
+    >>> import numpy as np, railride as rr
+    >>> from railride.standard import window_statistics
+    >>> tr = rr.point_transfer(rr.PAPER_VEHICLE, np.linspace(0.5, 20.0, 1951))
+    >>> w = window_statistics(tr, 250.0, band_hz=(0.5, 20.0))
+    >>> bool(np.all((1.0 < w.p95_over_sigma) & (w.p95_over_sigma < 1.645)))
+    True
+    """
+    from railride.response import band_weights
+
+    t_w = positive_scalar("window_s", window_s, "s")
+    qq = float(q)
+    if not 0 < qq < 1:
+        raise ValueError(f"q must be between 0 and 1, got {q!r}")
+    f = transfer.f_hz
+    w = band_weights(f, *band_hz) * rr.weighting_gain(f, "ab") ** 2 / np.pi  # per rad/s -> one-sided, with d omega
+    psd = rr.acceleration_psd(transfer, speed_kmh, track) * w  # (..., 3, n_f): sigma² = sum over f
+    tau = np.linspace(0.0, t_w, 1001)
+    r = psd @ np.cos(2 * np.pi * np.outer(f, tau))  # (..., 3, n_tau): R(tau)
+    var = 4.0 / t_w * np.trapezoid((1 - tau / t_w) * r**2, tau, axis=-1)
+    ms = r[..., 0]
+    k = ms**2 / var
+    return WindowStatistics(np.sqrt(ms), np.sqrt(var) / ms, np.sqrt(gamma.ppf(qq, k) / k))
 
 
 # --------------------------------------------------------------------------- the index

@@ -181,3 +181,10 @@ def test_bad_speeds_are_refused(speed, message):
 def test_unknown_track_is_refused():
     with pytest.raises(ValueError, match="unknown track quality"):
         st.standard_comfort_index(V, 100.0, "medium", duration_s=10.0)
+
+
+def test_progress_bar_shows_when_asked_and_stays_silent_off_a_terminal(capsys):
+    st.standard_comfort_index(V, [80.0, 90.0], duration_s=5.0, progress=True)
+    assert "standard method" in capsys.readouterr().err
+    st.standard_comfort_index(V, [80.0, 90.0], duration_s=5.0)  # pytest's stderr is not a terminal
+    assert capsys.readouterr().err == ""

@@ -20,6 +20,7 @@ from railride.sperling import sperling_index
 from railride.standard import StandardComfort, standard_comfort_index
 
 __all__ = [
+    "ALPHA",
     "StandardSweep",
     "standard_sweep_data",
     "plot_standard_vs_gaussian",
@@ -29,7 +30,17 @@ __all__ = [
     "plot_index_comparison",
     "plot_psd_map",
     "plot_comfort_bending_map",
+    "ranking",
+    "standard_summary",
+    "index_comparison_summary",
+    "MatchClaims",
+    "match_claims_data",
+    "Sensitivity250",
+    "sensitivity_250_data",
 ]
+
+ALPHA = 0.05
+"""A match claim survives if chance alone would do as well with probability below this."""
 
 _LINE_STYLE = {28: ("#8e44ad", "-"), 29: ("#d68910", "-"), 30: ("0.15", "--"), 31: ("0.35", ":")}
 
@@ -70,7 +81,7 @@ def standard_sweep_data(
 
 def plot_standard_vs_gaussian(data: StandardSweep):
     """(a) N_MV by the standard method (band: realisations) and the paper's N_MVZ; (b) their ratio."""
-    fig, ax = paper_figure("trust-standard", 1, 2, figsize=(11.0, 4.0))
+    fig, ax = paper_figure("trust-standard", 2, 1, figsize=(7.0, 7.0), sharex=True)
     n_mv, n_mvz = data.n_mv(), data.n_mvz()
     v = data.speed_kmh
     for k, point in enumerate(rr.POINTS):
@@ -85,14 +96,13 @@ def plot_standard_vs_gaussian(data: StandardSweep):
         ax[0].axhline(bound, color="0.5", lw=0.8, ls=":")
     ax[0].set_ylabel("comfort index (–)")
     ax[0].set_title("(a) standard method and Gaussian shortcut")
-    ax[0].legend(loc="upper left", fontsize=7, ncol=2)
+    ax[0].legend(loc="upper left", fontsize=9, ncol=2)
     ax[1].axhline(1.0, color="0.5", lw=0.8)
     ax[1].set_ylabel("$N_{MV}$ (standard) / $N_{MVZ}$ (paper)")
     ax[1].set_title("(b) ratio")
-    ax[1].legend(loc="lower right")
-    for a in ax:
-        a.set_xlabel("speed (km/h)")
-        a.set_xlim(v.min(), v.max())
+    ax[1].legend(loc="upper right", ncol=3)
+    ax[1].set_xlabel("speed (km/h)")
+    ax[1].set_xlim(v.min(), v.max())
     return fig
 
 
@@ -106,11 +116,11 @@ def plot_rms_distribution(data: StandardSweep, speed_kmh: float, point: str = "C
     ax.axvline(1.0, color="0.3", lw=1.0, label="σ (spectral)")
     p95 = np.percentile(data.standard.rms_5s[i, :, k, :], 95, axis=-1) / data.standard.sigma[i, k]
     ax.axvline(float(p95.mean()), color="k", lw=1.5, ls="--", label="P95 of the 60 values (mean over realisations)")
-    ax.axvline(norm.ppf(0.95), color="#c0392b", lw=1.5, label="Φ⁻¹(0.95) = 1.645 (eqs. 26-27)")
+    ax.axvline(norm.ppf(0.95), color="#c0392b", lw=1.5, label=f"Φ⁻¹(0.95) = {norm.ppf(0.95):.3f} (eqs. 26-27)")
     ax.set_xlabel("5-s rms of the weighted acceleration / σ (–)")
     ax.set_ylabel("count")
     ax.set_title(f"point {point}, {float(data.speed_kmh[i]):.0f} km/h")
-    ax.legend(loc="upper right", fontsize=8)
+    ax.legend(loc="center right", fontsize=9)
     return fig
 
 
@@ -135,7 +145,7 @@ def index_comparison_data(vehicle: rr.Vehicle, speed_kmh: ArrayLike, track: str 
 
 def plot_index_comparison(data: IndexComparison):
     """(a) W_z against speed; (b) N_MVZ against speed, the three points in each."""
-    fig, ax = paper_figure("trust-sperling", 1, 2, figsize=(11.0, 3.8))
+    fig, ax = paper_figure("trust-sperling", 2, 1, figsize=(7.0, 6.5), sharex=True)
     for k, point in enumerate(rr.POINTS):
         ax[0].plot(data.speed_kmh, data.w_z[k], color=POINT_COLORS[point], label=point)
         ax[1].plot(data.speed_kmh, data.n_mvz[k], color=POINT_COLORS[point], label=point)
@@ -144,9 +154,9 @@ def plot_index_comparison(data: IndexComparison):
     ax[1].set_ylabel("$N_{MVZ}$ (–)")
     ax[1].set_title("(b) the paper's comfort index")
     for a in ax:
-        a.set_xlabel("speed (km/h)")
-        a.set_xlim(data.speed_kmh.min(), data.speed_kmh.max())
         a.legend(loc="upper left")
+    ax[1].set_xlabel("speed (km/h)")
+    ax[1].set_xlim(data.speed_kmh.min(), data.speed_kmh.max())
     return fig
 
 
@@ -168,7 +178,7 @@ def _overlay_lines(ax, lines: tuple[FilteringLines, ...], equations, f_range, v_
 
 def plot_psd_map(data: PsdMap, lines: tuple[FilteringLines, ...], *, equations=(30, 31), decades: float = 5.0):
     """The acceleration PSD over speed × frequency at C, B1, B2 with the filtering lines ``V_n(f)`` overlaid."""
-    fig, ax = paper_figure("9-map", 1, 3, figsize=(12.0, 4.2), sharey=True)
+    fig, ax = paper_figure("trust-psd-map", 3, 1, figsize=(7.0, 9.0), sharex=True)
     top = float(data.psd.max())
     normer = LogNorm(vmin=top * 10**-decades, vmax=top)
     v_range = (float(data.speed_kmh[0]), float(data.speed_kmh[-1]))
@@ -182,13 +192,13 @@ def plot_psd_map(data: PsdMap, lines: tuple[FilteringLines, ...], *, equations=(
         ax[k].set_ylim(*f_range)
         ax[k].set_yscale("log")
         ax[k].set_title(f"({'abc'[k]}) point {point}")
-        ax[k].set_xlabel("speed (km/h)")
+        ax[k].set_ylabel("frequency (Hz)")
         ax[k].grid(False)
-    ax[0].set_ylabel("frequency (Hz)")
+    ax[-1].set_xlabel("speed (km/h)")
     handles, labels = ax[0].get_legend_handles_labels()
     if handles:
-        ax[2].legend(handles, labels, loc="lower right", fontsize=8, framealpha=0.8, frameon=True)
-    fig.colorbar(mesh, ax=ax, label="acceleration PSD ((m/s²)²/(rad/s))", shrink=0.9)
+        ax[0].legend(handles, labels, loc="lower right", fontsize=9, framealpha=0.8, frameon=True)
+    fig.colorbar(mesh, ax=ax, label="acceleration PSD ((m/s²)²/(rad/s))", shrink=0.6)
     return fig
 
 
@@ -203,7 +213,7 @@ def plot_comfort_bending_map(
     """
     from scipy.ndimage import uniform_filter1d
 
-    fig, ax = paper_figure("13-map", 1, 3, figsize=(12.0, 4.0), sharey=True)
+    fig, ax = paper_figure("trust-comfort-map", 3, 1, figsize=(7.0, 9.0), sharex=True)
     v_range = (float(data.speed_kmh[0]), float(data.speed_kmh[-1]))
     f_range = (float(data.bending_hz[0]), float(data.bending_hz[-1]))
     values = data.n_mv
@@ -220,11 +230,213 @@ def plot_comfort_bending_map(
         ax[k].set_xlim(*v_range)
         ax[k].set_ylim(*f_range)
         ax[k].set_title(f"({'abc'[k]}) point {point}")
-        ax[k].set_xlabel("speed (km/h)")
+        ax[k].set_ylabel("bending frequency (Hz)")
         ax[k].grid(False)
-        fig.colorbar(mesh, ax=ax[k], label=label, shrink=0.85)
-    ax[0].set_ylabel("bending frequency (Hz)")
+        fig.colorbar(mesh, ax=ax[k], label=label)
+    ax[-1].set_xlabel("speed (km/h)")
     handles, labels = ax[0].get_legend_handles_labels()
     if handles:
-        ax[0].legend(handles, labels, loc="upper left", fontsize=8, framealpha=0.8, frameon=True)
+        ax[0].legend(handles, labels, loc="upper right", fontsize=9, framealpha=0.8, frameon=True)
     return fig
+
+
+# --------------------------------------------------------------------------- numbers for the prose and tables
+def ranking(values: dict[str, float]) -> str:
+    """The points ordered by decreasing value, e.g. ``"C > B2 > B1"``.
+
+    Examples
+    --------
+    >>> ranking({"C": 1.91, "B1": 1.82, "B2": 1.86})
+    'C > B2 > B1'
+    """
+    return " > ".join(sorted(values, key=lambda k: -values[k]))
+
+
+def standard_summary(data: StandardSweep, vehicle: rr.Vehicle, track: str = "low") -> dict[str, float]:
+    """The numbers of the standard-method section, computed from a sweep.
+
+    ``N_MV / N_MVZ = (a_P95 / sigma) · (sigma / sigma_paper) / Phi⁻¹(0.95)``: the
+    scatter of the 5-s rms values, the band (whole signal against 0.5–10/20 Hz) and
+    the Gaussian factor. ``rms_over_sigma_*`` is the like-for-like check; the
+    ``pred_*`` values come from :func:`railride.standard.window_statistics`.
+    """
+    from railride.standard import _sigma_grid, window_statistics
+
+    n_mv, n_mvz = data.n_mv(), data.n_mvz()  # (3, S, R), (3, S)
+    std = data.standard
+    sigma = np.moveaxis(std.sigma, -1, 0)  # (3, S)
+    rms = np.moveaxis(std.rms, -1, 0)  # (3, S, R)
+    p95 = n_mv / 6.0
+    sigma_paper = n_mvz / (6.0 * norm.ppf(0.95))
+    ratio = n_mv / n_mvz[..., None]
+    stats = window_statistics(rr.point_transfer(vehicle, _sigma_grid(std.band_hz)), data.speed_kmh, track,
+                              band_hz=std.band_hz)
+    like = rms / sigma[..., None]
+    classes_differ = sum(
+        rr.comfort_category(float(a)) != rr.comfort_category(float(b))
+        for a, b in zip(n_mv.mean(axis=-1).ravel(), n_mvz.ravel(), strict=True)
+    )
+    out = {
+        "ratio_mean": float(ratio.mean()),
+        "ratio_min": float(ratio.min()),
+        "ratio_max": float(ratio.max()),
+        "p95_over_sigma_mean": float((p95 / sigma[..., None]).mean()),
+        "pred_p95_over_sigma_mean": float(stats.p95_over_sigma.mean()),
+        "band_factor_mean": float((sigma / sigma_paper).mean()),
+        "gauss_factor": float(norm.ppf(0.95)),
+        "rms_over_sigma_mean": float(like.mean()),
+        "rms_over_sigma_spread": float(like.std(axis=-1, ddof=1).mean()),
+        "rms_over_sigma_maxdev": float(np.abs(like - 1).max()),
+        "n_mv_spread_rel": float((n_mv.std(axis=-1, ddof=1) / n_mv.mean(axis=-1)).mean()),
+        "cv_ms_pred_mean": float(stats.cv_mean_square.mean()),
+        "n_cases": int(n_mvz.size),
+        "n_classes_differ": int(classes_differ),
+        "n_realisations": int(n_mv.shape[-1]),
+        "n_speeds": int(data.speed_kmh.size),
+        "duration_s": float(std.duration_s),
+        "weighting_error_pct": 100 * float(std.weighting_error),
+    }
+    for k, point in enumerate(rr.POINTS):
+        out[f"ratio_mean_{point}"] = float(ratio[k].mean())
+    return out
+
+
+def index_comparison_summary(data: IndexComparison) -> dict[str, float]:
+    """Rank agreement of W_z and N_MVZ over speed (Spearman) and over points, and their local minima."""
+    from scipy.stats import spearmanr
+
+    from railride.analysis import local_minima
+
+    out: dict[str, float] = {}
+    for k, point in enumerate(rr.POINTS):
+        out[f"spearman_{point}"] = float(spearmanr(data.w_z[k], data.n_mvz[k]).statistic)
+        out[f"n_min_wz_{point}"] = len(local_minima(data.speed_kmh, data.w_z[k], log=False))
+        out[f"n_min_nmv_{point}"] = len(local_minima(data.speed_kmh, data.n_mvz[k], log=False))
+    same_order = np.all(np.argsort(-data.w_z, axis=0) == np.argsort(-data.n_mvz, axis=0), axis=0)
+    out["share_same_point_order"] = float(same_order.mean())
+    out["share_same_top_point"] = float(np.mean(np.argmax(data.w_z, axis=0) == np.argmax(data.n_mvz, axis=0)))
+    return out
+
+
+@dataclass(frozen=True)
+class MatchClaims:
+    """Each claim "the minima sit at the filtering velocities", beside its chance rate and p-values."""
+
+    claim: list[str]
+    window_kmh: list[float]
+    m: list[int]
+    k: list[int]
+    rate: list[float]
+    expected: list[float]
+    p_binomial: list[float]
+    p_resampled: list[float]
+    p_distance: list[float]
+
+    def columns(self) -> dict[str, list]:
+        """Table columns (p-values and rates rounded for display)."""
+        return {
+            "claim": self.claim,
+            "window (km/h)": self.window_kmh,
+            "minima": self.m,
+            "within window": self.k,
+            "chance rate": [round(x, 3) for x in self.rate],
+            "expected by chance": [round(x, 1) for x in self.expected],
+            "p (binomial)": [f"{x:.2g}" for x in self.p_binomial],
+            "p (resampled)": [f"{x:.2g}" for x in self.p_resampled],
+            "p (mean distance)": [f"{x:.2g}" for x in self.p_distance],
+            "verdict": [f"survives (p < {ALPHA:g})" if p < ALPHA else "no better than chance" for p in self.p_binomial],
+        }
+
+
+def match_claims_data(vehicle: rr.Vehicle, track: str = "low", *, n_draws: int = 20_000, seed: int = 0) -> MatchClaims:
+    """The match claims of the results chapter, recomputed, each with its chance rate and p-values.
+
+    Fig. 10: minima at least 0.3 decades deep of the PSD against speed (0.02 km/h
+    steps) at the resonance frequencies, matched within 2 km/h to the filtering
+    velocities at the same frequency. Fig. 12: minima at least 0.001 deep of
+    N_MVZ against speed (1 km/h steps) at the three points, matched within 3 km/h
+    to the velocities at all three frequencies. The range is 20–250 km/h.
+    """
+    from railride.analysis import local_minima
+    from railride.evidence import SPEED_RANGE_KMH, match_test, velocities_in_range
+
+    freq = rr.paper.resonance_frequencies(vehicle)
+    f3 = [freq["bounce"], freq["pitch"], freq["bending"]]
+    speeds10 = np.linspace(*SPEED_RANGE_KMH, 11501)
+    psd10 = rr.acceleration_psd(rr.point_transfer(vehicle, f3), speeds10, track)  # (S, 3 points, 3 freqs)
+    rows: dict[str, list] = {name: [] for name in MatchClaims.__dataclass_fields__}
+
+    def add(claim: str, minima: NDArray[np.float64], freqs: list[float], window: float) -> None:
+        if minima.size == 0:
+            return
+        v = velocities_in_range(vehicle, freqs, margin_kmh=window)
+        t = match_test(minima, v, window, n_draws=n_draws, seed=seed)
+        for name, value in (("claim", claim), ("window_kmh", window), ("m", t.m), ("k", t.k), ("rate", t.rate),
+                            ("expected", t.expected), ("p_binomial", t.p_binomial),
+                            ("p_resampled", t.p_resampled), ("p_distance", t.p_distance)):
+            rows[name].append(value)
+
+    for label, k, fi in (("bounce", 0, 0), ("pitch", 1, 1), ("pitch", 2, 1), ("bending", 0, 2)):
+        x = local_minima(speeds10, psd10[:, k, fi], min_prominence=0.3).x
+        add(f"Fig. 10: PSD at {rr.POINTS[k]}, {label} frequency ({f3[fi]:.3g} Hz)", x, [f3[fi]], 2.0)
+    speeds12 = np.arange(20.0, 250.01, 1.0)
+    ci = rr.comfort_index(rr.point_transfer(vehicle, rr.comfort_grid()), speeds12, track)
+    pooled = [local_minima(speeds12, getattr(ci, p), min_prominence=0.001, log=False).x for p in rr.POINTS]
+    add("Fig. 12: N_MVZ at C, B1, B2 (pooled)", np.concatenate(pooled), f3, 3.0)
+    return MatchClaims(**rows)
+
+
+@dataclass(frozen=True)
+class Sensitivity250:
+    """N_MVZ at C, B1, B2 near 250 km/h for each choice the paper leaves open."""
+
+    case: list[str]
+    C: list[float]
+    B1: list[float]
+    B2: list[float]
+
+    def ranking(self) -> list[str]:
+        """The order of the points in each case."""
+        return [ranking({"C": c, "B1": b1, "B2": b2}) for c, b1, b2 in zip(self.C, self.B1, self.B2, strict=True)]
+
+    def columns(self) -> dict[str, list]:
+        return {"case": self.case, "C": [round(x, 3) for x in self.C], "B1": [round(x, 3) for x in self.B1],
+                "B2": [round(x, 3) for x in self.B2], "ranking": self.ranking(),
+                "class at B2 (Table 2)": [rr.comfort_category(x) for x in self.B2]}
+
+
+def sensitivity_250_data(vehicle: rr.Vehicle, track: str = "low", speed_kmh: float = 250.0) -> Sensitivity250:
+    """N_MVZ near ``speed_kmh`` under each open choice: bending damping, the Q values of W_ab, direction, speed.
+
+    * bending damping ratio 0, 1, 3, 5 % (the vehicle's own value is the base case);
+    * ``Q_3`` of ``W_b`` at ``f_5`` (not given by the paper) 0.63 instead of the standard's 0.8;
+    * the literal reading of eq. (20): ``Q = 0.63`` on the 100 Hz low-pass of ``W_a``
+      (emulated by the gain ratio on the transfer, as in the comfort chapter);
+    * running backwards (every wheelset delay reversed);
+    * the speed 5 and 10 km/h either side.
+    """
+    from scipy import signal
+
+    grid = rr.comfort_grid()
+    cases: list[tuple[str, rr.ComfortIndex]] = []
+    tr = rr.point_transfer(vehicle, grid)
+    cases.append((f"base ({100 * vehicle.bending_damping_ratio:g} % bending damping, Q_3 = 0.8)",
+                  rr.comfort_index(tr, speed_kmh, track)))
+    for zeta in (0.0, 0.01, 0.03, 0.05):
+        if abs(zeta - vehicle.bending_damping_ratio) > 1e-12:
+            cases.append((f"bending damping {100 * zeta:g} %",
+                          rr.comfort_index(vehicle.replace(bending_damping_ratio=zeta), speed_kmh, track)))
+    c = rr.EN12299_WB
+    q3 = rr.WeightingConstants(**{**c.__dict__, "q3": c.q2})
+    cases.append((f"W_b: Q_3 = {c.q2:g} at f_5", rr.comfort_index(tr, speed_kmh, track, weighting=q3)))
+    w2 = 2 * np.pi * c.f2
+    _, lit = signal.freqs([w2**2], [1.0, w2 / c.q2, w2**2], worN=2 * np.pi * grid)
+    _, std = signal.freqs([w2**2], [1.0, w2 / c.q1, w2**2], worN=2 * np.pi * grid)
+    literal = rr.PointTransfer(f_hz=tr.f_hz, h=tr.h * np.abs(lit / std), a_c=tr.a_c, a_b=tr.a_b)
+    cases.append((f"W_a: Q = {c.q2:g} on the {c.f2:g} Hz low-pass (literal eq. 20)",
+                  rr.comfort_index(literal, speed_kmh, track)))
+    cases.append(("running backwards", rr.comfort_index(tr.reversed(), speed_kmh, track)))
+    for dv in (-10.0, -5.0, 5.0, 10.0):
+        cases.append((f"speed {speed_kmh + dv:g} km/h", rr.comfort_index(tr, speed_kmh + dv, track)))
+    return Sensitivity250([name for name, _ in cases], [float(ci.C) for _, ci in cases],
+                          [float(ci.B1) for _, ci in cases], [float(ci.B2) for _, ci in cases])
