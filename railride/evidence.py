@@ -60,6 +60,27 @@ def velocities_in_range(
     ``n`` runs as far as needed for each family to reach below the range (no
     velocity in the range is missed), sorted ascending.
 
+    Parameters
+    ----------
+    vehicle : Vehicle
+        Supplies the half wheelbases.
+    f_hz : sequence of float
+        Frequencies [Hz] (e.g. the carbody resonance frequencies).
+    speed_range_kmh : (float, float)
+        The range [km/h].
+    margin_kmh : float
+        Also keep velocities this far outside the range (>= 0).
+
+    Returns
+    -------
+    ndarray
+        The velocities [km/h], ascending.
+
+    Raises
+    ------
+    ValueError
+        For an invalid range, margin or frequency.
+
     Examples
     --------
     >>> import railride as rr
@@ -92,6 +113,20 @@ def chance_rate(
 
     ``|[lo, hi] ∩ ⋃_i [v_i − w, v_i + w]| / (hi − lo)``. Velocities outside the
     range count with the part of their window that reaches into it.
+
+    Parameters
+    ----------
+    velocities_kmh : array_like
+        Predicted velocities [km/h].
+    window_kmh : float
+        Half-width of the window [km/h], > 0.
+    speed_range_kmh : (float, float)
+        The range [km/h].
+
+    Returns
+    -------
+    float
+        The share, between 0 and 1.
 
     Raises
     ------
@@ -147,6 +182,13 @@ class MatchTest:
         Share of the random sets whose mean distance is at most the observed one
         (resampled as above).
     n_draws : int
+        Number of random sets drawn.
+
+    Examples
+    --------
+    >>> from railride.evidence import match_test
+    >>> match_test([100.0], [101.0], 3.0, n_draws=100).k
+    1
     """
 
     m: int

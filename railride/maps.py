@@ -44,6 +44,14 @@ class PsdMap:
     psd : ndarray, shape (3, S, F)
         ``G_k(omega, V)`` of eqs. (22)–(23) [(m/s²)²/(rad/s), paper convention], points C, B1, B2.
     track : str
+        Track quality.
+
+    Examples
+    --------
+    >>> import railride as rr
+    >>> from railride.maps import psd_map
+    >>> psd_map(rr.PAPER_VEHICLE, [50.0, 60.0], [1.0, 2.0]).speed_kmh.size
+    2
     """
 
     speed_kmh: NDArray[np.float64]
@@ -112,6 +120,13 @@ class FilteringLines:
     n : ndarray of int
     slope_kmh_per_hz : ndarray
         ``V_n / f`` [km/h per Hz].
+
+    Examples
+    --------
+    >>> import railride as rr
+    >>> from railride.maps import filtering_lines
+    >>> [line.equation for line in filtering_lines(rr.PAPER_VEHICLE, 2)]
+    [28, 29, 30, 31]
     """
 
     equation: int
@@ -121,18 +136,64 @@ class FilteringLines:
     slope_kmh_per_hz: NDArray[np.float64]
 
     def speed_kmh(self, f_hz: ArrayLike) -> NDArray[np.float64]:
-        """``V_n(f)`` [km/h], shape ``(len(n),) + f.shape``."""
+        """``V_n(f)`` [km/h], shape ``(len(n),) + f.shape``.
+
+        Parameters
+        ----------
+        f_hz : float or array_like
+            Frequencies [Hz], > 0.
+
+        Returns
+        -------
+        ndarray
+
+        Examples
+        --------
+        >>> import railride as rr
+        >>> from railride.maps import filtering_lines
+        >>> round(float(filtering_lines(rr.PAPER_VEHICLE, 1)[3].speed_kmh(8.0)[0]), 1)   # eq. (31), n = 1
+        547.2
+        """
         f = positive_array("f_hz", f_hz, "Hz")
         return np.multiply.outer(self.slope_kmh_per_hz, f)
 
     def frequency_hz(self, speed_kmh: ArrayLike) -> NDArray[np.float64]:
-        """The frequency at which line ``n`` passes each speed, ``f = V / slope_n`` [Hz]."""
+        """The frequency at which line ``n`` passes each speed, ``f = V / slope_n`` [Hz].
+
+        Parameters
+        ----------
+        speed_kmh : float or array_like
+            Speeds [km/h], > 0.
+
+        Returns
+        -------
+        ndarray, shape ``(len(n),) + speed.shape``
+
+        Examples
+        --------
+        >>> import railride as rr
+        >>> from railride.maps import filtering_lines
+        >>> round(float(filtering_lines(rr.PAPER_VEHICLE, 1)[3].frequency_hz(547.2)[0]), 3)
+        8.0
+        """
         v = positive_array("speed_kmh", speed_kmh, "km/h")
         return np.multiply.outer(1.0 / self.slope_kmh_per_hz, v)
 
 
 def filtering_lines(vehicle: rr.Vehicle, n_max: int = 15) -> tuple[FilteringLines, ...]:
     """The four families of eqs. (28)–(31) as lines through the origin of the speed–frequency plane.
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+        Supplies the half wheelbases.
+    n_max : int
+        Largest ``n`` (as in :func:`railride.filtering_velocities`).
+
+    Returns
+    -------
+    tuple of FilteringLines
+        Eqs. (28), (29), (30), (31).
 
     Examples
     --------
@@ -160,6 +221,14 @@ class ComfortBendingMap:
     n_mv : ndarray, shape (3, B, S)
         Points C, B1, B2.
     track : str
+        Track quality.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from railride.maps import ComfortBendingMap
+    >>> ComfortBendingMap(np.ones(2), np.ones(1), np.ones((3, 1, 2)), "low").n_mv.shape
+    (3, 1, 2)
     """
 
     speed_kmh: NDArray[np.float64]
@@ -174,6 +243,21 @@ def comfort_bending_map(
     """N_MVZ at C, B1, B2 for every speed and bending frequency (Fig. 13 as one surface).
 
     One transfer per bending frequency on :func:`railride.comfort_grid`, reused for every speed.
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+        The base vehicle; its bending stiffness is set for each bending frequency.
+    speed_kmh : array_like, shape (S,)
+        Ascending speeds [km/h].
+    bending_hz : array_like, shape (B,)
+        Ascending free–free bending frequencies [Hz].
+    track : {"low", "high"}
+        Track quality (eq. 2).
+
+    Returns
+    -------
+    ComfortBendingMap
 
     Raises
     ------

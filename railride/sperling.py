@@ -55,6 +55,16 @@ _EXPONENT = 0.15
 def sperling_weighting(f_hz: ArrayLike) -> NDArray[np.float64]:
     """Sperling's vertical frequency weighting ``B(f)`` (dimensionless), ``f`` in Hz.
 
+    Parameters
+    ----------
+    f_hz : float or array_like
+        Frequencies [Hz], > 0.
+
+    Returns
+    -------
+    ndarray
+        ``B(f)``, the shape of ``f_hz``.
+
     Raises
     ------
     ValueError
@@ -117,7 +127,25 @@ def sperling_wz(f_hz: ArrayLike, psd_hz: ArrayLike) -> NDArray[np.float64] | flo
 
 @dataclass(frozen=True)
 class SperlingIndex:
-    """Sperling's W_z at the three carbody points, for one speed or an array of speeds."""
+    """Sperling's W_z at the three carbody points, for one speed or an array of speeds.
+
+    Attributes
+    ----------
+    speed_kmh : float or ndarray
+        Running speed(s) [km/h].
+    C, B1, B2 : float or ndarray
+        W_z at each point (the shape of ``speed_kmh``).
+    track : str
+        Track quality.
+    band_hz : tuple of float
+        Integration band [Hz].
+
+    Examples
+    --------
+    >>> from railride.sperling import SperlingIndex
+    >>> SperlingIndex(100.0, 2.0, 2.1, 2.2).B1
+    2.1
+    """
 
     speed_kmh: float | NDArray[np.float64]
     C: float | NDArray[np.float64]
@@ -127,7 +155,18 @@ class SperlingIndex:
     band_hz: tuple[float, float] = field(default=SPERLING_BAND_HZ)
 
     def as_dict(self) -> dict[str, float | list[float]]:
-        """``{"C": …, "B1": …, "B2": …}`` with plain Python numbers (for JSON)."""
+        """``{"C": …, "B1": …, "B2": …}`` with plain Python numbers (for JSON).
+
+        Returns
+        -------
+        dict
+
+        Examples
+        --------
+        >>> from railride.sperling import SperlingIndex
+        >>> SperlingIndex(100.0, 2.0, 2.1, 2.2).as_dict()
+        {'C': 2.0, 'B1': 2.1, 'B2': 2.2}
+        """
         return {k: np.asarray(getattr(self, k)).tolist() for k in rr.POINTS}
 
 

@@ -115,6 +115,13 @@ class DigitalWeighting:
         ``max |(|H_d| / |H_a|) − 1|`` over :data:`GAIN_CHECK_BAND_HZ` (2000 log-spaced points).
     pole_radius : float
         Largest pole modulus (how slowly the filter forgets its initial state).
+
+    Examples
+    --------
+    >>> from railride.standard import digital_weighting
+    >>> w = digital_weighting(400.0)
+    >>> w.fs_hz, bool(w.pole_radius < 1)
+    (400.0, True)
     """
 
     sos: NDArray[np.float64]
@@ -204,6 +211,29 @@ def apply_weighting(a: ArrayLike, weighting: DigitalWeighting) -> NDArray[np.flo
     The filter state at the start is the one left by running it over the end of
     the record (enough samples for the slowest pole to decay by 1e-15; the record
     is repeated if it is shorter).
+
+    Parameters
+    ----------
+    a : array_like, shape (..., n)
+        One period of each record, sampled at ``weighting.fs_hz``.
+    weighting : DigitalWeighting
+        From :func:`digital_weighting`.
+
+    Returns
+    -------
+    ndarray, shape (..., n)
+        The weighted records.
+
+    Examples
+    --------
+    >>> import numpy as np, railride as rr
+    >>> from railride.standard import apply_weighting, digital_weighting
+    >>> w = digital_weighting(400.0)
+    >>> t = np.arange(4000) / 400.0
+    >>> y = apply_weighting(np.sin(2 * np.pi * 8.0 * t), w)   # 8 Hz, whole periods
+    >>> gain = np.sqrt(2 * np.mean(y**2))                      # amplitude of the weighted sine
+    >>> bool(np.isclose(gain, rr.weighting_gain(8.0), rtol=5e-3))  # the analog gain of W_ab at 8 Hz
+    True
     """
     x = np.asarray(a, dtype=float)
     n = x.shape[-1]
@@ -231,6 +261,14 @@ class WheelsetInputs:
         Frequencies of the spectral lines ``k / T`` [Hz].
     coefficients : ndarray of complex, shape (n_lines,)
         ``c_k`` of the irregularity seen by the carbody centre, ``eta(Vt) = Σ Re(c_k e^{i omega_k t})`` [m].
+
+    Examples
+    --------
+    >>> import railride as rr
+    >>> from railride.standard import wheelset_inputs
+    >>> w = wheelset_inputs(rr.PAPER_VEHICLE, 100.0, duration_s=5.0)
+    >>> w.z.shape == w.z_dot.shape, w.f_hz[0]
+    (True, np.float64(0.2))
     """
 
     fs_hz: float
@@ -355,6 +393,14 @@ class DiscreteVehicle:
         Carbody acceleration at C, B1, B2 per modal state (weights included).
     feedthrough : ndarray, shape (3, 8)
         Direct term of the held input.
+
+    Examples
+    --------
+    >>> import railride as rr
+    >>> from railride.standard import discrete_vehicle
+    >>> dv = discrete_vehicle(rr.PAPER_VEHICLE, 400.0)
+    >>> dv.input_rows.shape, dv.output_cols.shape
+    ((7, 8), (3, 7))
     """
 
     fs_hz: float
@@ -371,6 +417,17 @@ def discrete_vehicle(vehicle: rr.Vehicle, fs_hz: float = 400.0) -> DiscreteVehic
     ``x' = [[0, I], [−M⁻¹K, −M⁻¹C]] x + [[0, 0], [M⁻¹R, M⁻¹P]] u``; the
     acceleration at the points is ``c · p''`` with the rows ``c`` of
     :func:`railride.model.point_output_vectors`.
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+        The vehicle (Table 1).
+    fs_hz : float
+        Sample rate [Hz].
+
+    Returns
+    -------
+    DiscreteVehicle
 
     Raises
     ------
@@ -420,6 +477,32 @@ def carbody_acceleration(model: DiscreteVehicle, inputs: WheelsetInputs) -> NDAr
     ``xi[N]`` after one period; the periodic solution starts from
     ``xi_p[0] = xi[N] / (1 − lambda^N)`` (then ``xi_p[N] = xi_p[0]``), and a second
     pass runs from there.
+
+    Parameters
+    ----------
+    model : DiscreteVehicle
+        From :func:`discrete_vehicle`.
+    inputs : WheelsetInputs
+        One period of the wheelset inputs, at the same sample rate.
+
+    Returns
+    -------
+    ndarray, shape (3, n)
+        Acceleration at C, B1, B2.
+
+    Raises
+    ------
+    ValueError
+        If the arguments are of the wrong types or their sample rates differ.
+
+    Examples
+    --------
+    >>> import railride as rr
+    >>> from railride.standard import carbody_acceleration, discrete_vehicle, wheelset_inputs
+    >>> a = carbody_acceleration(discrete_vehicle(rr.PAPER_VEHICLE), wheelset_inputs(rr.PAPER_VEHICLE, 120.0,
+    ...                                                                               duration_s=5.0))
+    >>> a.shape
+    (3, 2000)
     """
     if not isinstance(model, DiscreteVehicle) or not isinstance(inputs, WheelsetInputs):
         raise ValueError("carbody_acceleration needs a DiscreteVehicle and WheelsetInputs")
@@ -440,6 +523,19 @@ def carbody_acceleration(model: DiscreteVehicle, inputs: WheelsetInputs) -> NDAr
 # --------------------------------------------------------------------------- statistics
 def window_rms(a: ArrayLike, fs_hz: float, window_s: float = WINDOW_S) -> NDArray[np.float64]:
     """RMS over consecutive, non-overlapping windows of ``window_s`` (last axis = time).
+
+    Parameters
+    ----------
+    a : array_like, shape (..., n)
+        Sampled records.
+    fs_hz : float
+        Sample rate [Hz].
+    window_s : float
+        Window length [s] (EN 12299: 5 s).
+
+    Returns
+    -------
+    ndarray, shape (..., n_windows)
 
     Raises
     ------
@@ -478,6 +574,22 @@ def percentile_95(values: ArrayLike, method: str = "linear") -> NDArray[np.float
     fixing the interpolation; any of :func:`numpy.percentile`'s methods can be
     given (``"inverted_cdf"``: the 57th smallest value).
 
+    Parameters
+    ----------
+    values : array_like, shape (..., n)
+        The values (e.g. 5-s rms values), finite.
+    method : str
+        Interpolation method of :func:`numpy.percentile`.
+
+    Returns
+    -------
+    float or ndarray, shape values.shape[:-1]
+
+    Raises
+    ------
+    ValueError
+        If there is no value or a value is not finite.
+
     Examples
     --------
     >>> import numpy as np
@@ -499,7 +611,31 @@ def weighted_sigma(
     ``sqrt((1/pi) ∫ G_k |H_ab|² d omega)`` by the trapezoid rule on the transfer's
     grid restricted to the band (its edges must be grid nodes); the same
     integrand as eqs. (26)–(27) without the factor ``6 Phi⁻¹(0.95)``.
-    Shape ``speed.shape + (3,)``.
+
+    Parameters
+    ----------
+    transfer : PointTransfer
+        Solved on a grid that has the band edges as nodes.
+    speed_kmh : float or array
+        Running speed(s) [km/h].
+    track : {"low", "high"}
+        Track quality (eq. 2).
+    band_hz : (float, float)
+        Integration band [Hz].
+
+    Returns
+    -------
+    ndarray, shape speed.shape + (3,)
+
+    Examples
+    --------
+    >>> import numpy as np, railride as rr
+    >>> from scipy.stats import norm
+    >>> from railride.standard import weighted_sigma
+    >>> tr = rr.point_transfer(rr.PAPER_VEHICLE, rr.comfort_grid())
+    >>> s = weighted_sigma(tr, 250.0, band_hz=(0.5, 10.0))
+    >>> bool(np.isclose(6 * norm.ppf(0.95) * s[0], rr.comfort_index(tr, 250.0).C))
+    True
     """
     from railride.response import band_weights
 
@@ -520,6 +656,13 @@ class WindowStatistics:
     p95_over_sigma : ndarray
         95 % quantile of the window rms over ``sigma``, with the mean square taken
         Gamma-distributed with the exact mean and variance (Satterthwaite).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from railride.standard import WindowStatistics
+    >>> WindowStatistics(np.ones(3), np.zeros(3), np.ones(3)).sigma.shape
+    (3,)
     """
 
     sigma: NDArray[np.float64]
@@ -547,6 +690,21 @@ def window_statistics(
     ``a_P95`` is far below ``Phi⁻¹(0.95) sigma``: the window rms scatters by
     the square root of the narrow spread of an average over many periods, not
     like one instantaneous Gaussian value.
+
+    Parameters
+    ----------
+    transfer : PointTransfer
+        Solved on a grid that has the band edges as nodes.
+    speed_kmh : float or array
+        Running speed(s) [km/h].
+    track : {"low", "high"}
+        Track quality (eq. 2).
+    band_hz : (float, float)
+        Band of the signal [Hz].
+    window_s : float
+        Window length [s].
+    q : float
+        Quantile, between 0 and 1.
 
     Returns
     -------
@@ -609,6 +767,14 @@ class StandardComfort:
     track, seed, duration_s, fs_hz : as given
     weighting_error : float
         Largest gain error of the digital ``W_ab`` over 0.4–20 Hz.
+
+    Examples
+    --------
+    >>> import railride as rr
+    >>> from railride.standard import standard_comfort_index
+    >>> res = standard_comfort_index(rr.PAPER_VEHICLE, 100.0, duration_s=10.0)
+    >>> res.rms.shape, res.sigma.shape
+    ((1, 3), (3,))
     """
 
     speed_kmh: float | NDArray[np.float64]
@@ -626,7 +792,20 @@ class StandardComfort:
     weighting_error: float
 
     def as_dict(self) -> dict[str, float | list[float]]:
-        """``{"C": …, "B1": …, "B2": …}``: a number for one realisation, else a list, per speed."""
+        """``{"C": …, "B1": …, "B2": …}``: a number for one realisation, else a list, per speed.
+
+        Returns
+        -------
+        dict
+            Plain Python numbers or lists (for JSON).
+
+        Examples
+        --------
+        >>> import railride as rr
+        >>> from railride.standard import standard_comfort_index
+        >>> sorted(standard_comfort_index(rr.PAPER_VEHICLE, 100.0, duration_s=5.0).as_dict())
+        ['B1', 'B2', 'C']
+        """
         out = {}
         for k in rr.POINTS:
             v = np.asarray(getattr(self, k))

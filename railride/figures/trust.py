@@ -47,18 +47,62 @@ _LINE_STYLE = {28: ("#8e44ad", "-"), 29: ("#d68910", "-"), 30: ("0.15", "--"), 3
 
 @dataclass(frozen=True)
 class StandardSweep:
-    """The standard method and the paper's Gaussian shortcut over a set of speeds."""
+    """The standard method and the paper's Gaussian shortcut over a set of speeds.
+
+    Attributes
+    ----------
+    speed_kmh : ndarray, shape (S,)
+        Speeds [km/h].
+    standard : StandardComfort
+        The standard method (:func:`railride.standard.standard_comfort_index`).
+    gaussian : ComfortIndex
+        The paper's N_MVZ (eqs. 26–27) at the same speeds.
+
+    Examples
+    --------
+    >>> import railride as rr
+    >>> from railride.figures import trust as ft
+    >>> sw = ft.standard_sweep_data(rr.PAPER_VEHICLE, [100.0, 200.0], n_realisations=2, duration_s=5.0)
+    >>> sw.n_mv().shape, sw.n_mvz().shape
+    ((3, 2, 2), (3, 2))
+    """
 
     speed_kmh: NDArray[np.float64]
     standard: StandardComfort
     gaussian: rr.ComfortIndex
 
     def n_mv(self) -> NDArray[np.float64]:
-        """Standard-method N_MV, shape (3, S, R)."""
+        """Standard-method N_MV at C, B1, B2.
+
+        Returns
+        -------
+        ndarray, shape (3, S, R)
+
+        Examples
+        --------
+        >>> import railride as rr
+        >>> from railride.figures import trust as ft
+        >>> sw = ft.standard_sweep_data(rr.PAPER_VEHICLE, [100.0, 200.0], n_realisations=2, duration_s=5.0)
+        >>> bool((sw.n_mv() > 0).all())
+        True
+        """
         return np.stack([getattr(self.standard, k) for k in rr.POINTS])
 
     def n_mvz(self) -> NDArray[np.float64]:
-        """The paper's N_MVZ, shape (3, S)."""
+        """The paper's N_MVZ at C, B1, B2.
+
+        Returns
+        -------
+        ndarray, shape (3, S)
+
+        Examples
+        --------
+        >>> import railride as rr
+        >>> from railride.figures import trust as ft
+        >>> sw = ft.standard_sweep_data(rr.PAPER_VEHICLE, [100.0, 200.0], n_realisations=2, duration_s=5.0)
+        >>> bool((sw.n_mvz() > sw.n_mv().mean(axis=-1)).all())   # the shortcut lies above the standard method
+        True
+        """
         return np.stack([np.asarray(getattr(self.gaussian, k)) for k in rr.POINTS])
 
 
@@ -71,7 +115,35 @@ def standard_sweep_data(
     duration_s: float = 300.0,
     track: str = "low",
 ) -> StandardSweep:
-    """Run the standard method and eqs. (26)–(27) at the same speeds."""
+    """Run the standard method and eqs. (26)–(27) at the same speeds.
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+        The vehicle.
+    speed_kmh : array_like, shape (S,)
+        Speeds [km/h].
+    n_realisations : int
+        Track realisations per speed.
+    seed : int
+        Seed of the realisations.
+    duration_s : float
+        Length of the zone [s].
+    track : {"low", "high"}
+        Track quality (eq. 2).
+
+    Returns
+    -------
+    StandardSweep
+
+    Examples
+    --------
+    >>> import railride as rr
+    >>> from railride.figures import trust as ft
+    >>> sw = ft.standard_sweep_data(rr.PAPER_VEHICLE, [100.0, 200.0], n_realisations=2, duration_s=5.0)
+    >>> sw.standard.rms_5s.shape
+    (2, 2, 3, 1)
+    """
     speeds = np.asarray(speed_kmh, dtype=float)
     std = standard_comfort_index(
         vehicle, speeds, track, seed=seed, duration_s=duration_s, n_realisations=n_realisations
@@ -80,7 +152,25 @@ def standard_sweep_data(
 
 
 def plot_standard_vs_gaussian(data: StandardSweep):
-    """(a) N_MV by the standard method (band: realisations) and the paper's N_MVZ; (b) their ratio."""
+    """(a) N_MV by the standard method (band: realisations) and the paper's N_MVZ; (b) their ratio.
+
+    Parameters
+    ----------
+    data : StandardSweep
+        From :func:`standard_sweep_data`.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+
+    Examples
+    --------
+    >>> import railride as rr
+    >>> from railride.figures import trust as ft
+    >>> sw = ft.standard_sweep_data(rr.PAPER_VEHICLE, [100.0, 200.0], n_realisations=2, duration_s=5.0)
+    >>> len(ft.plot_standard_vs_gaussian(sw).axes)
+    2
+    """
     fig, ax = paper_figure("trust-standard", 2, 1, figsize=(7.0, 7.0), sharex=True)
     n_mv, n_mvz = data.n_mv(), data.n_mvz()
     v = data.speed_kmh
@@ -107,7 +197,29 @@ def plot_standard_vs_gaussian(data: StandardSweep):
 
 
 def plot_rms_distribution(data: StandardSweep, speed_kmh: float, point: str = "C"):
-    """Histogram of the 5-s rms values over sigma at one speed (all realisations), with the two 95 % levels."""
+    """Histogram of the 5-s rms values over sigma at one speed (all realisations), with the two 95 % levels.
+
+    Parameters
+    ----------
+    data : StandardSweep
+        From :func:`standard_sweep_data`.
+    speed_kmh : float
+        The speed shown (the nearest of the sweep) [km/h].
+    point : {"C", "B1", "B2"}
+        The point shown.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+
+    Examples
+    --------
+    >>> import railride as rr
+    >>> from railride.figures import trust as ft
+    >>> sw = ft.standard_sweep_data(rr.PAPER_VEHICLE, [100.0, 200.0], n_realisations=2, duration_s=5.0)
+    >>> ft.plot_rms_distribution(sw, 200.0, "B2").axes[0].get_title()
+    'point B2, 200 km/h'
+    """
     i = int(np.argmin(np.abs(data.speed_kmh - speed_kmh)))
     k = rr.POINTS.index(point)
     x = data.standard.rms_5s[i, :, k, :].ravel() / data.standard.sigma[i, k]
@@ -126,7 +238,24 @@ def plot_rms_distribution(data: StandardSweep, speed_kmh: float, point: str = "C
 
 @dataclass(frozen=True)
 class IndexComparison:
-    """Sperling's W_z and the paper's N_MVZ at the same speeds."""
+    """Sperling's W_z and the paper's N_MVZ at the same speeds.
+
+    Attributes
+    ----------
+    speed_kmh : ndarray, shape (S,)
+        Speeds [km/h].
+    w_z : ndarray, shape (3, S)
+        Sperling's index at C, B1, B2.
+    n_mvz : ndarray, shape (3, S)
+        N_MVZ (eqs. 26–27) at C, B1, B2.
+
+    Examples
+    --------
+    >>> import railride as rr
+    >>> from railride.figures import trust as ft
+    >>> ft.index_comparison_data(rr.PAPER_VEHICLE, [100.0, 200.0]).w_z.shape
+    (3, 2)
+    """
 
     speed_kmh: NDArray[np.float64]
     w_z: NDArray[np.float64]  # (3, S)
@@ -134,7 +263,28 @@ class IndexComparison:
 
 
 def index_comparison_data(vehicle: rr.Vehicle, speed_kmh: ArrayLike, track: str = "low") -> IndexComparison:
-    """W_z and N_MVZ at C, B1, B2 over ``speed_kmh``."""
+    """W_z and N_MVZ at C, B1, B2 over ``speed_kmh``.
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+        The vehicle.
+    speed_kmh : array_like, shape (S,)
+        Speeds [km/h].
+    track : {"low", "high"}
+        Track quality (eq. 2).
+
+    Returns
+    -------
+    IndexComparison
+
+    Examples
+    --------
+    >>> import railride as rr
+    >>> from railride.figures import trust as ft
+    >>> ft.index_comparison_data(rr.PAPER_VEHICLE, [100.0, 200.0]).n_mvz.shape
+    (3, 2)
+    """
     speeds = np.asarray(speed_kmh, dtype=float)
     wz = sperling_index(vehicle, speeds, track)
     ci = rr.comfort_index(vehicle, speeds, track)
@@ -144,7 +294,24 @@ def index_comparison_data(vehicle: rr.Vehicle, speed_kmh: ArrayLike, track: str 
 
 
 def plot_index_comparison(data: IndexComparison):
-    """(a) W_z against speed; (b) N_MVZ against speed, the three points in each."""
+    """(a) W_z against speed; (b) N_MVZ against speed, the three points in each.
+
+    Parameters
+    ----------
+    data : IndexComparison
+        From :func:`index_comparison_data`.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+
+    Examples
+    --------
+    >>> import railride as rr
+    >>> from railride.figures import trust as ft
+    >>> len(ft.plot_index_comparison(ft.index_comparison_data(rr.PAPER_VEHICLE, [100.0, 200.0])).axes)
+    2
+    """
     fig, ax = paper_figure("trust-sperling", 2, 1, figsize=(7.0, 6.5), sharex=True)
     for k, point in enumerate(rr.POINTS):
         ax[0].plot(data.speed_kmh, data.w_z[k], color=POINT_COLORS[point], label=point)
@@ -177,7 +344,32 @@ def _overlay_lines(ax, lines: tuple[FilteringLines, ...], equations, f_range, v_
 
 
 def plot_psd_map(data: PsdMap, lines: tuple[FilteringLines, ...], *, equations=(30, 31), decades: float = 5.0):
-    """The acceleration PSD over speed × frequency at C, B1, B2 with the filtering lines ``V_n(f)`` overlaid."""
+    """The acceleration PSD over speed × frequency at C, B1, B2 with the filtering lines ``V_n(f)`` overlaid.
+
+    Parameters
+    ----------
+    data : PsdMap
+        From :func:`railride.maps.psd_map`.
+    lines : tuple of FilteringLines
+        From :func:`railride.maps.filtering_lines`.
+    equations : sequence of int
+        The equations whose lines are drawn.
+    decades : float
+        Range of the logarithmic colour scale below the maximum.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+
+    Examples
+    --------
+    >>> import railride as rr
+    >>> from railride import maps
+    >>> from railride.figures import trust as ft
+    >>> m = maps.psd_map(rr.PAPER_VEHICLE, [50.0, 100.0], [1.0, 8.0])
+    >>> len(ft.plot_psd_map(m, maps.filtering_lines(rr.PAPER_VEHICLE, 3)).axes)   # three panels and a colour bar
+    4
+    """
     fig, ax = paper_figure("trust-psd-map", 3, 1, figsize=(7.0, 9.0), sharex=True)
     top = float(data.psd.max())
     normer = LogNorm(vmin=top * 10**-decades, vmax=top)
@@ -210,6 +402,30 @@ def plot_comfort_bending_map(
     With ``trend_kmh`` the colour is N_MVZ divided by its running mean over that
     many km/h of speed (the steady rise with speed removed, so the minima show as
     dark bands); with None, N_MVZ itself.
+
+    Parameters
+    ----------
+    data : ComfortBendingMap
+        From :func:`railride.maps.comfort_bending_map`.
+    lines : tuple of FilteringLines
+        From :func:`railride.maps.filtering_lines`.
+    equations : sequence of int
+        The equations whose lines are drawn.
+    trend_kmh : float or None
+        Width of the running mean divided out [km/h], or None.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+
+    Examples
+    --------
+    >>> import railride as rr
+    >>> from railride import maps
+    >>> from railride.figures import trust as ft
+    >>> m = maps.comfort_bending_map(rr.PAPER_VEHICLE, [100.0, 110.0, 120.0], [7.5, 8.5])
+    >>> len(ft.plot_comfort_bending_map(m, maps.filtering_lines(rr.PAPER_VEHICLE, 3), trend_kmh=None).axes)
+    6
     """
     from scipy.ndimage import uniform_filter1d
 
@@ -244,6 +460,15 @@ def plot_comfort_bending_map(
 def ranking(values: dict[str, float]) -> str:
     """The points ordered by decreasing value, e.g. ``"C > B2 > B1"``.
 
+    Parameters
+    ----------
+    values : dict of str to float
+        Value per point.
+
+    Returns
+    -------
+    str
+
     Examples
     --------
     >>> ranking({"C": 1.91, "B1": 1.82, "B2": 1.86})
@@ -259,6 +484,29 @@ def standard_summary(data: StandardSweep, vehicle: rr.Vehicle, track: str = "low
     scatter of the 5-s rms values, the band (whole signal against 0.5–10/20 Hz) and
     the Gaussian factor. ``rms_over_sigma_*`` is the like-for-like check; the
     ``pred_*`` values come from :func:`railride.standard.window_statistics`.
+
+    Parameters
+    ----------
+    data : StandardSweep
+        From :func:`standard_sweep_data`.
+    vehicle : Vehicle
+        The vehicle of the sweep.
+    track : {"low", "high"}
+        Its track quality.
+
+    Returns
+    -------
+    dict of str to float
+        Named numbers (ratios, factors, spreads, counts).
+
+    Examples
+    --------
+    >>> import railride as rr
+    >>> from railride.figures import trust as ft
+    >>> sw = ft.standard_sweep_data(rr.PAPER_VEHICLE, [100.0, 200.0], n_realisations=2, duration_s=5.0)
+    >>> s = ft.standard_summary(sw, rr.PAPER_VEHICLE)
+    >>> bool(s["ratio_max"] < 1)
+    True
     """
     from railride.standard import _sigma_grid, window_statistics
 
@@ -302,7 +550,27 @@ def standard_summary(data: StandardSweep, vehicle: rr.Vehicle, track: str = "low
 
 
 def index_comparison_summary(data: IndexComparison) -> dict[str, float]:
-    """Rank agreement of W_z and N_MVZ over speed (Spearman) and over points, and their local minima."""
+    """Rank agreement of W_z and N_MVZ over speed (Spearman) and over points, and their local minima.
+
+    Parameters
+    ----------
+    data : IndexComparison
+        From :func:`index_comparison_data`.
+
+    Returns
+    -------
+    dict of str to float
+        ``spearman_<point>``, ``n_min_wz_<point>``, ``n_min_nmv_<point>``,
+        ``share_same_point_order``, ``share_same_top_point``.
+
+    Examples
+    --------
+    >>> import numpy as np, railride as rr
+    >>> from railride.figures import trust as ft
+    >>> s = ft.index_comparison_summary(ft.index_comparison_data(rr.PAPER_VEHICLE, np.arange(100.0, 200.0, 10.0)))
+    >>> bool(s["spearman_B1"] > 0.9)
+    True
+    """
     from scipy.stats import spearmanr
 
     from railride.analysis import local_minima
@@ -320,7 +588,27 @@ def index_comparison_summary(data: IndexComparison) -> dict[str, float]:
 
 @dataclass(frozen=True)
 class MatchClaims:
-    """Each claim "the minima sit at the filtering velocities", beside its chance rate and p-values."""
+    """Each claim "the minima sit at the filtering velocities", beside its chance rate and p-values.
+
+    Attributes
+    ----------
+    claim : list of str
+        What is claimed (figure, point, frequency).
+    window_kmh : list of float
+        Window of a match [km/h].
+    m, k : list of int
+        Minima, and minima within the window.
+    rate, expected : list of float
+        Chance rate and ``m * rate``.
+    p_binomial, p_resampled, p_distance : list of float
+        As in :class:`railride.evidence.MatchTest`.
+
+    Examples
+    --------
+    >>> from railride.figures.trust import MatchClaims
+    >>> MatchClaims(["x"], [3.0], [2], [1], [0.5], [1.0], [0.75], [0.75], [0.5]).columns()["verdict"]
+    ['no better than chance']
+    """
 
     claim: list[str]
     window_kmh: list[float]
@@ -333,7 +621,18 @@ class MatchClaims:
     p_distance: list[float]
 
     def columns(self) -> dict[str, list]:
-        """Table columns (p-values and rates rounded for display)."""
+        """Table columns (p-values and rates rounded for display).
+
+        Returns
+        -------
+        dict of str to list
+
+        Examples
+        --------
+        >>> from railride.figures.trust import MatchClaims
+        >>> MatchClaims(["x"], [3.0], [2], [2], [0.01], [0.02], [1e-4], [1e-4], [1e-4]).columns()["verdict"]
+        ['survives (p < 0.05)']
+        """
         return {
             "claim": self.claim,
             "window (km/h)": self.window_kmh,
@@ -356,6 +655,28 @@ def match_claims_data(vehicle: rr.Vehicle, track: str = "low", *, n_draws: int =
     velocities at the same frequency. Fig. 12: minima at least 0.001 deep of
     N_MVZ against speed (1 km/h steps) at the three points, matched within 3 km/h
     to the velocities at all three frequencies. The range is 20–250 km/h.
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+        The vehicle (its resonance frequencies: :func:`railride.paper.resonance_frequencies`).
+    track : {"low", "high"}
+        Track quality (eq. 2).
+    n_draws : int
+        Random sets for the resampled p-values.
+    seed : int
+        Seed of the resampling.
+
+    Returns
+    -------
+    MatchClaims
+
+    Examples
+    --------
+    >>> import railride as rr
+    >>> from railride.figures import trust as ft
+    >>> len(ft.match_claims_data(rr.PAPER_VEHICLE, n_draws=200).claim)
+    5
     """
     from railride.analysis import local_minima
     from railride.evidence import SPEED_RANGE_KMH, match_test, velocities_in_range
@@ -388,7 +709,21 @@ def match_claims_data(vehicle: rr.Vehicle, track: str = "low", *, n_draws: int =
 
 @dataclass(frozen=True)
 class Sensitivity250:
-    """N_MVZ at C, B1, B2 near 250 km/h for each choice the paper leaves open."""
+    """N_MVZ at C, B1, B2 near 250 km/h for each choice the paper leaves open.
+
+    Attributes
+    ----------
+    case : list of str
+        What was changed (the first is the base case).
+    C, B1, B2 : list of float
+        N_MVZ at each point.
+
+    Examples
+    --------
+    >>> from railride.figures.trust import Sensitivity250
+    >>> Sensitivity250(["base"], [1.9], [1.8], [2.0]).ranking()
+    ['B2 > C > B1']
+    """
 
     case: list[str]
     C: list[float]
@@ -396,10 +731,33 @@ class Sensitivity250:
     B2: list[float]
 
     def ranking(self) -> list[str]:
-        """The order of the points in each case."""
+        """The order of the points in each case.
+
+        Returns
+        -------
+        list of str
+
+        Examples
+        --------
+        >>> from railride.figures.trust import Sensitivity250
+        >>> Sensitivity250(["a", "b"], [1.9, 1.0], [1.8, 2.0], [2.0, 3.0]).ranking()
+        ['B2 > C > B1', 'B2 > B1 > C']
+        """
         return [ranking({"C": c, "B1": b1, "B2": b2}) for c, b1, b2 in zip(self.C, self.B1, self.B2, strict=True)]
 
     def columns(self) -> dict[str, list]:
+        """Table columns: the indices rounded, the ranking and the class of Table 2 at B2.
+
+        Returns
+        -------
+        dict of str to list
+
+        Examples
+        --------
+        >>> from railride.figures.trust import Sensitivity250
+        >>> Sensitivity250(["base"], [1.9], [1.8], [2.0]).columns()["class at B2 (Table 2)"]
+        ['medium']
+        """
         return {"case": self.case, "C": [round(x, 3) for x in self.C], "B1": [round(x, 3) for x in self.B1],
                 "B2": [round(x, 3) for x in self.B2], "ranking": self.ranking(),
                 "class at B2 (Table 2)": [rr.comfort_category(x) for x in self.B2]}
@@ -414,6 +772,26 @@ def sensitivity_250_data(vehicle: rr.Vehicle, track: str = "low", speed_kmh: flo
       (emulated by the gain ratio on the transfer, as in the comfort chapter);
     * running backwards (every wheelset delay reversed);
     * the speed 5 and 10 km/h either side.
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+        The base vehicle.
+    track : {"low", "high"}
+        Track quality (eq. 2).
+    speed_kmh : float
+        The speed [km/h].
+
+    Returns
+    -------
+    Sensitivity250
+
+    Examples
+    --------
+    >>> import railride as rr
+    >>> from railride.figures import trust as ft
+    >>> ft.sensitivity_250_data(rr.PAPER_VEHICLE).ranking()[0]
+    'B2 > C > B1'
     """
     from scipy import signal
 
