@@ -11,6 +11,10 @@ eqs. (28)–(31). Two steps, kept apart so each can be tested on its own:
   predicted filtering velocity of a set of :class:`~railride.geometric.FilterFamily`
   (any equations, any frequencies) and reports the distance.
 
+A third, :func:`track_minima`, follows the minima of a family of curves as a
+parameter changes (the bending frequency of Fig. 13), so that one can tell a
+minimum that moves with the parameter from one that stays put.
+
 Nothing here knows about vehicles: the functions work on any curve.
 """
 
@@ -26,7 +30,7 @@ from scipy.signal import find_peaks
 from railride._checks import positive_array
 from railride.geometric import FilterFamily
 
-__all__ = ["Minima", "FilterMatch", "local_minima", "match_filtering_velocities"]
+__all__ = ["Minima", "FilterMatch", "MinimaChain", "local_minima", "match_filtering_velocities", "track_minima"]
 
 
 @dataclass(frozen=True)
@@ -181,3 +185,118 @@ def match_filtering_velocities(speeds_kmh: ArrayLike, families: Sequence[FilterF
         j = int(np.argmin(np.abs(pred - s)))
         out.append(FilterMatch(float(s), float(pred[j]), int(eq[j]), int(nn[j]), float(ff[j]), float(s - pred[j])))
     return tuple(out)
+
+
+@dataclass(frozen=True)
+class MinimaChain:
+    """One minimum followed across the values of a parameter.
+
+    Attributes
+    ----------
+    parameter : ndarray, shape (m,)
+        The parameter values at which the minimum was found, increasing.
+    x : ndarray, shape (m,)
+        Its location at each of them.
+    """
+
+    parameter: NDArray[np.float64]
+    x: NDArray[np.float64]
+
+    def __len__(self) -> int:
+        return int(self.x.size)
+
+    @property
+    def span(self) -> float:
+        """Range of the parameter over which the minimum was followed (0 for a single point)."""
+        return float(self.parameter[-1] - self.parameter[0])
+
+    @property
+    def rate(self) -> float:
+        """``d ln x / d ln parameter`` of a least-squares straight line through ``(ln parameter, ln x)``.
+
+        1 for a location proportional to the parameter, 0 for one that stays put.
+
+        Raises
+        ------
+        ValueError
+            If the chain holds fewer than two points, or a parameter or location is not > 0.
+        """
+        if self.x.size < 2:
+            raise ValueError("a rate needs a chain of at least two points")
+        if np.any(self.parameter <= 0) or np.any(self.x <= 0):
+            raise ValueError("a logarithmic rate needs positive parameters and locations")
+        return float(np.polyfit(np.log(self.parameter), np.log(self.x), 1)[0])
+
+
+def track_minima(
+    parameter: ArrayLike, locations: Sequence[ArrayLike], *, rel_tol: float = 0.03
+) -> tuple[MinimaChain, ...]:
+    """Follow the minima of a family of curves from one parameter value to the next.
+
+    At each parameter value, in increasing order, every chain still alive is
+    continued with the nearest minimum of the new curve if that lies within
+    ``rel_tol`` of the chain's last location (relative to that location) and
+    no earlier chain has taken it; a chain that finds none ends. Every minimum
+    that continues no chain starts a new one. Chains are continued in the order
+    they were started, so on a conflict the older chain wins.
+
+    Parameters
+    ----------
+    parameter : array_like, shape (p,)
+        The parameter values, strictly increasing and finite (e.g. bending frequencies).
+    locations : sequence of array_like
+        For each parameter value, the locations of the curve's minima (e.g.
+        ``local_minima(...).x``); may be empty. Finite.
+    rel_tol : float
+        Largest relative step of a minimum between neighbouring parameter values, > 0.
+
+    Returns
+    -------
+    tuple of MinimaChain
+        In the order they were started (by parameter value, then location).
+
+    Raises
+    ------
+    ValueError
+        If ``parameter`` is not one-dimensional, strictly increasing and finite,
+        ``locations`` does not hold one array per parameter value, a location is
+        not finite, or ``rel_tol`` is not finite and > 0.
+
+    Examples
+    --------
+    Two minima, one proportional to the parameter and one fixed:
+
+    >>> chains = track_minima([8.0, 8.1, 8.2], [[50.0, 100.0], [50.0, 101.25], [50.0, 102.5]])
+    >>> [(len(c), round(c.rate, 6)) for c in chains]
+    [(3, 0.0), (3, 1.0)]
+    """
+    p = np.asarray(parameter, dtype=float)
+    if p.ndim != 1 or p.size == 0 or not np.all(np.isfinite(p)) or np.any(np.diff(p) <= 0):
+        raise ValueError("parameter must be a non-empty one-dimensional, strictly increasing, finite array")
+    locs = [np.asarray(x, dtype=float).ravel() for x in locations]
+    if len(locs) != p.size:
+        raise ValueError(f"locations must hold one array per parameter value ({p.size}), got {len(locs)}")
+    if not all(np.all(np.isfinite(x)) for x in locs):
+        raise ValueError("locations must be finite")
+    tol = float(rel_tol)
+    if not np.isfinite(tol) or tol <= 0:
+        raise ValueError(f"rel_tol must be finite and > 0, got {rel_tol!r}")
+    chains: list[list[tuple[float, float]]] = []
+    live: list[list[tuple[float, float]]] = []
+    for pk, xs in zip(p, locs, strict=True):
+        taken: set[int] = set()
+        still = []
+        for chain in live:
+            last = chain[-1][1]
+            if xs.size == 0:
+                continue
+            j = int(np.argmin(np.abs(xs - last)))
+            if j not in taken and abs(xs[j] - last) <= tol * abs(last):
+                taken.add(j)
+                chain.append((float(pk), float(xs[j])))
+                still.append(chain)
+        for j in sorted(set(range(xs.size)) - taken):
+            chains.append([(float(pk), float(xs[j]))])
+            still.append(chains[-1])
+        live = still
+    return tuple(MinimaChain(*(np.array(v, dtype=float) for v in zip(*ch, strict=True))) for ch in chains)

@@ -122,3 +122,78 @@ def test_match_filtering_velocities_rejects_bad_input_with_value_error(speeds, f
     fams = filtering_velocities(PAPER_VEHICLE, 1.17) if families is None else families
     with pytest.raises(ValueError):
         match_filtering_velocities(speeds, fams)
+
+
+# --- track_minima: minima followed across a parameter -------------------------------------------------------------
+
+
+def _notch_curves(params, x, centres):
+    """Curves with notches at ``centres(p)`` for each parameter value (the minima are known in closed form)."""
+    out = []
+    for p in params:
+        y = np.ones_like(x)
+        for c in centres(p):
+            y *= 1 - 0.99 * np.exp(-((x - c) ** 2) / 0.5)
+        out.append(y)
+    return out
+
+
+def test_a_minimum_proportional_to_the_parameter_is_followed_with_rate_one_and_a_fixed_one_with_rate_zero():
+    from railride.analysis import track_minima
+
+    params = np.round(np.arange(7.0, 10.001, 0.1), 1)
+    x = np.linspace(20.0, 250.0, 4601)
+    curves = _notch_curves(params, x, lambda p: (60.0, 15.0 * p))  # a fixed notch and one moving with p
+    locations = [local_minima(x, y, min_prominence=0.3).x for y in curves]
+    chains = track_minima(params, locations, rel_tol=0.03)
+    assert len(chains) == 2
+    fixed, moving = sorted(chains, key=lambda c: c.rate)
+    assert fixed.span == pytest.approx(3.0) and moving.span == pytest.approx(3.0)
+    np.testing.assert_allclose(fixed.x, 60.0, atol=0.01)
+    np.testing.assert_allclose(moving.x, 15.0 * params, atol=0.01)
+    assert fixed.rate == pytest.approx(0.0, abs=1e-3)
+    assert moving.rate == pytest.approx(1.0, abs=1e-3)
+
+
+def test_a_minimum_that_jumps_more_than_the_tolerance_starts_a_new_chain():
+    from railride.analysis import track_minima
+
+    # 100 -> 102 is a 2 % step (followed); 102 -> 110 is 7.8 % (a new chain)
+    chains = track_minima([1.0, 2.0, 3.0], [[100.0], [102.0], [110.0]], rel_tol=0.03)
+    assert [c.x.tolist() for c in chains] == [[100.0, 102.0], [110.0]]
+    assert [c.parameter.tolist() for c in chains] == [[1.0, 2.0], [3.0]]
+
+
+def test_two_chains_competing_for_one_minimum_leave_it_to_the_older_and_the_other_ends():
+    from railride.analysis import track_minima
+
+    # at p = 2 one minimum at 100.5 lies within 3 % of both chains (100 and 101): the first-started one takes it
+    chains = track_minima([1.0, 2.0], [[100.0, 101.0], [100.5]], rel_tol=0.03)
+    assert [c.x.tolist() for c in chains] == [[100.0, 100.5], [101.0]]
+
+
+def test_a_curve_without_minima_ends_every_chain():
+    from railride.analysis import track_minima
+
+    chains = track_minima([1.0, 2.0, 3.0], [[50.0], [], [50.0]])
+    assert [c.parameter.tolist() for c in chains] == [[1.0], [3.0]]
+    with pytest.raises(ValueError):
+        _ = chains[0].rate  # a single point has no rate
+
+
+@pytest.mark.parametrize(
+    ("params", "locations", "kwargs"),
+    [
+        ([1.0, 1.0], [[1.0], [1.0]], {}),  # not strictly increasing
+        ([1.0, 2.0], [[1.0]], {}),  # one array missing
+        ([1.0, np.nan], [[1.0], [1.0]], {}),
+        ([1.0, 2.0], [[1.0], [np.inf]], {}),
+        ([1.0, 2.0], [[1.0], [1.0]], {"rel_tol": 0.0}),
+        ([], [], {}),
+    ],
+)
+def test_track_minima_rejects_bad_input_with_value_error(params, locations, kwargs):
+    from railride.analysis import track_minima
+
+    with pytest.raises(ValueError):
+        track_minima(params, locations, **kwargs)
