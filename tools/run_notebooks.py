@@ -33,14 +33,17 @@ def chapter_sources() -> list[Path]:
 def run(source: Path) -> float:
     """Execute ``source`` (a ``.md`` notebook) and write the ``.ipynb`` beside it; return the wall time [s]."""
     nb = jupytext.read(source)
+    for i, cell in enumerate(nb.cells):  # jupytext draws random ids: make them deterministic before executing
+        cell.id = f"cell-{i:03d}"
     start = time.perf_counter()
     client = NotebookClient(
         nb, timeout=600, kernel_name="python3", record_timing=False, resources={"metadata": {"path": str(BOOK)}}
     )
     client.execute()
     elapsed = time.perf_counter() - start
-    for cell in nb.cells:  # no dates in the stored notebook: keep diffs to what changed
+    for i, cell in enumerate(nb.cells):  # no dates, no random ids in the stored notebook: diffs show what changed
         cell.metadata.pop("execution", None)
+        cell.id = f"cell-{i:03d}"
     nb.metadata.get("jupytext", {}).pop("text_representation", None)
     nbformat.write(nb, source.with_suffix(".ipynb"))
     return elapsed
