@@ -241,6 +241,14 @@ class PeakDip:
         Position of the lowest sample between them.
     ratio : float
         Its value over the lower of the two peaks (1 would be no dip at all).
+
+    Examples
+    --------
+    >>> d = dip_between_peaks([0, 1, 2, 3, 4, 5, 6], [1, 4, 2, 1, 3, 2, 1], -1, 7)
+    >>> d.x_peaks, d.y_peaks, d.x_dip
+    ((1.0, 4.0), (4.0, 3.0), 3.0)
+    >>> round(d.ratio, 4)  # the dip over the lower peak, 1 / 3
+    0.3333
     """
 
     x_peaks: tuple[float, float]

@@ -310,6 +310,8 @@ def filtering_check(vehicle: Vehicle, f_hz: float, n_max: int = 15) -> dict[str,
 
     Raises
     ------
+    TypeError
+        If ``vehicle`` is not a :class:`~railride.Vehicle`.
     ValueError
         As :func:`filtering_velocities`.
 

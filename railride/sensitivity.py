@@ -157,6 +157,8 @@ def value_for_index(
     ValueError
         For an unknown point or field, a value the vehicle refuses, a target
         that is not finite and > 0, or a bracket whose ends do not enclose the target.
+    TypeError
+        If ``vehicle`` is not a :class:`~railride.Vehicle`.
 
     Examples
     --------

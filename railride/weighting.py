@@ -100,7 +100,18 @@ class WeightingConstants:
 
     @property
     def lowpass_q(self) -> float:
-        """Quality factor actually used for the low-pass at ``f2``: ``q_lowpass``, or ``q1`` when it is ``None``."""
+        """Quality factor actually used for the low-pass at ``f2``: ``q_lowpass``, or ``q1`` when it is ``None``.
+
+        Examples
+        --------
+        >>> import dataclasses
+        >>> EN12299_WB.lowpass_q, PAPER_LITERAL_WB.lowpass_q
+        (0.71, 0.63)
+        >>> dataclasses.replace(EN12299_WB, q1=0.5).lowpass_q  # unset: it follows q1
+        0.5
+        >>> dataclasses.replace(PAPER_LITERAL_WB, q1=0.5).lowpass_q  # set: it stays
+        0.63
+        """
         return self.q1 if self.q_lowpass is None else self.q_lowpass
 
 
@@ -238,6 +249,15 @@ class GainPeak:
         The share of the maximum that defines the band.
     band_hz : tuple of float
         ``(lower, upper)`` frequencies where the gain equals ``fraction · gain`` [Hz].
+
+    Examples
+    --------
+    >>> peak = gain_peak("ab", fraction=0.9)
+    >>> lo, hi = peak.band_hz
+    >>> bool(lo < peak.f_peak_hz < hi)
+    True
+    >>> [round(float(weighting_gain(f, "ab")) / peak.gain, 6) for f in (lo, hi)]  # the edges sit at 90 %
+    [0.9, 0.9]
     """
 
     which: str

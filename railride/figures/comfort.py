@@ -96,6 +96,15 @@ class Fig02Data:
         ``|W_a(i 2π f)|`` and ``|W_b(i 2π f)|``.
     weighting : WeightingConstants
         The constants (their corner frequencies are marked on the figure).
+
+    Examples
+    --------
+    >>> import railride as rr
+    >>> d = fig02_data(rr.PAPER_VEHICLE, n_points=5)
+    >>> round(float(d.f_hz[2]), 2)  # the middle of the log grid, sqrt(f_1 f_2)
+    6.32
+    >>> bool(np.allclose(d.gain_a, d.gain_a[::-1]))  # the band limitation is symmetric about it on a log axis
+    True
     """
 
     f_hz: NDArray[np.float64]
@@ -104,7 +113,20 @@ class Fig02Data:
     weighting: WeightingConstants
 
     def columns(self) -> dict[str, NDArray[np.float64]]:
-        """``f_hz, gain_Wa, gain_Wb`` (dimensionless gains)."""
+        """``f_hz, gain_Wa, gain_Wb`` (dimensionless gains).
+
+        Returns
+        -------
+        dict of str to ndarray
+            Three columns of ``n`` values.
+
+        Examples
+        --------
+        >>> import railride as rr
+        >>> cols = fig02_data(rr.PAPER_VEHICLE, n_points=50).columns()
+        >>> list(cols), {c.shape for c in cols.values()}
+        (['f_hz', 'gain_Wa', 'gain_Wb'], {(50,)})
+        """
         return {"f_hz": self.f_hz, "gain_Wa": self.gain_a, "gain_Wb": self.gain_b}
 
 
@@ -207,6 +229,15 @@ class Fig03Data:
     peak : GainPeak
         The maximum gain and the band above 90 % of it (:func:`railride.weighting.gain_peak`).
     weighting : WeightingConstants
+
+    Examples
+    --------
+    >>> import railride as rr
+    >>> d = fig03_data(rr.PAPER_VEHICLE)
+    >>> round(d.peak.gain, 3), [round(f, 1) for f in d.peak.band_hz]
+    (1.057, [4.9, 14.9])
+    >>> bool(d.gain_ab.max() <= d.peak.gain)  # no sample of the plotted curve exceeds the maximum
+    True
     """
 
     f_hz: NDArray[np.float64]
@@ -215,7 +246,21 @@ class Fig03Data:
     weighting: WeightingConstants
 
     def columns(self) -> dict[str, NDArray[np.float64]]:
-        """``f_hz, gain_Wab`` (dimensionless gain)."""
+        """``f_hz, gain_Wab`` (dimensionless gain).
+
+        Returns
+        -------
+        dict of str to ndarray
+            Two columns of ``n`` values.
+
+        Examples
+        --------
+        >>> import railride as rr
+        >>> cols = fig03_data(rr.PAPER_VEHICLE, n_points=50).columns()
+        >>> fig2 = fig02_data(rr.PAPER_VEHICLE, n_points=50).columns()
+        >>> list(cols), bool(np.allclose(cols["gain_Wab"], fig2["gain_Wa"] * fig2["gain_Wb"]))  # eq. (19)
+        (['f_hz', 'gain_Wab'], True)
+        """
         return {"f_hz": self.f_hz, "gain_Wab": self.gain_ab}
 
 
@@ -539,6 +584,8 @@ def literal_reading_columns(
     ------
     TypeError
         If ``vehicle`` or ``literal`` has the wrong type.
+    ValueError
+        If ``speed_kmh`` is not a single speed (or for the inputs :func:`railride.comfort_index` refuses).
 
     Examples
     --------
@@ -569,6 +616,11 @@ def default_grid_spacing() -> float:
 
     Read from the grid itself (its largest step, to six significant digits), so it follows the library.
 
+    Returns
+    -------
+    float
+        The largest step of ``comfort_grid()`` [Hz].
+
     Examples
     --------
     >>> default_grid_spacing()
@@ -590,6 +642,13 @@ class GridConvergence:
     track : str
     n_mv : ndarray, shape (n, m, 3)
         N_MVZ for each spacing, speed and point (points in the order of :data:`railride.POINTS`).
+
+    Examples
+    --------
+    >>> import railride as rr
+    >>> g = grid_convergence(rr.PAPER_VEHICLE, [20.0, 250.0], spacings_hz=[0.04, 0.08])
+    >>> g.df_hz.tolist(), g.n_mv.shape  # coarsest first; 2 spacings, 2 speeds, 3 points
+    ([0.08, 0.04], (2, 2, 3))
     """
 
     df_hz: NDArray[np.float64]
@@ -598,7 +657,20 @@ class GridConvergence:
     n_mv: NDArray[np.float64]
 
     def columns(self) -> dict[str, NDArray[np.float64]]:
-        """``df_hz`` and one column ``N_MV_<point>_<speed>kmh`` per speed and point."""
+        """``df_hz`` and one column ``N_MV_<point>_<speed>kmh`` per speed and point.
+
+        Returns
+        -------
+        dict of str to ndarray
+            ``1 + 3 m`` columns, each with one value per spacing.
+
+        Examples
+        --------
+        >>> import railride as rr
+        >>> cols = grid_convergence(rr.PAPER_VEHICLE, [250.0], spacings_hz=[0.08, 0.04]).columns()
+        >>> list(cols), {c.shape for c in cols.values()}
+        (['df_hz', 'N_MV_C_250kmh', 'N_MV_B1_250kmh', 'N_MV_B2_250kmh'], {(2,)})
+        """
         out = {"df_hz": self.df_hz}
         for j, s in enumerate(self.speeds_kmh):
             for k, p in enumerate(POINTS):
@@ -606,7 +678,21 @@ class GridConvergence:
         return out
 
     def max_change_pct(self) -> NDArray[np.float64]:
-        """Largest relative change (%) of any index from each spacing to the next finer one, shape (n − 1,)."""
+        """Largest relative change (%) of any index from each spacing to the next finer one, shape (n − 1,).
+
+        Returns
+        -------
+        ndarray, shape (n − 1,)
+            Per cent, over all speeds and points.
+
+        Examples
+        --------
+        >>> import railride as rr
+        >>> g = grid_convergence(rr.PAPER_VEHICLE, [250.0], spacings_hz=[0.08, 0.04, 0.02])
+        >>> change = g.max_change_pct()
+        >>> change.shape, bool(np.all(change < 0.1))  # no halving moves an index by 0.1 %
+        ((2,), True)
+        """
         return 100 * np.abs(self.n_mv[:-1] / self.n_mv[1:] - 1).max(axis=(1, 2))
 
 
@@ -684,6 +770,19 @@ class WeightedPsdData:
         Whether each frequency lies in the point's integration band.
     speed_kmh : float
     track : str
+
+    Examples
+    --------
+    The integral of the weighted PSD over the band gives back N_MVZ (eq. 26), here at C:
+
+    >>> import railride as rr
+    >>> from scipy.stats import norm
+    >>> d = weighted_psd_data(rr.PAPER_VEHICLE)
+    >>> band = d.in_band[0]  # point C, 0.5–10 Hz
+    >>> integral = np.trapezoid(d.weighted[0][band], 2 * np.pi * d.f_hz[band])
+    >>> n_c = 6 * norm.ppf(0.95) * np.sqrt(integral / np.pi)
+    >>> bool(np.isclose(n_c, rr.comfort_index(rr.PAPER_VEHICLE, 250.0).C))
+    True
     """
 
     f_hz: NDArray[np.float64]
@@ -695,11 +794,37 @@ class WeightedPsdData:
 
     @property
     def weighted(self) -> NDArray[np.float64]:
-        """``psd · |W_ab|²``, shape (3, n), over the whole grid."""
+        """``psd · |W_ab|²``, shape (3, n), over the whole grid.
+
+        Examples
+        --------
+        >>> import railride as rr
+        >>> d = weighted_psd_data(rr.PAPER_VEHICLE)
+        >>> d.weighted.shape == d.psd.shape
+        True
+        >>> near_peak = np.abs(d.f_hz - 8.4) < 0.5  # where |W_ab| > 1, weighting raises the PSD
+        >>> bool(np.all(d.weighted[:, near_peak] > d.psd[:, near_peak]))
+        True
+        """
         return self.psd * self.gain2
 
     def columns(self) -> dict[str, NDArray]:
-        """``f_hz``, and per point ``psd_<p>_m2s4_per_rads``, ``weighted_psd_<p>_m2s4_per_rads``, ``in_band_<p>``."""
+        """``f_hz``, and per point ``psd_<p>_m2s4_per_rads``, ``weighted_psd_<p>_m2s4_per_rads``, ``in_band_<p>``.
+
+        Returns
+        -------
+        dict of str to ndarray
+            Ten columns of ``n`` values; ``in_band_<p>`` is 0 or 1.
+
+        Examples
+        --------
+        >>> import railride as rr
+        >>> cols = weighted_psd_data(rr.PAPER_VEHICLE).columns()
+        >>> len(cols), list(cols)[1:4]
+        (10, ['psd_C_m2s4_per_rads', 'weighted_psd_C_m2s4_per_rads', 'in_band_C'])
+        >>> bool(cols["in_band_B1"].all()), bool(cols["in_band_C"].all())  # B1 over the whole grid, C to 10 Hz
+        (True, False)
+        """
         out: dict[str, NDArray] = {"f_hz": self.f_hz}
         for k, p in enumerate(POINTS):
             out[f"psd_{p}_m2s4_per_rads"] = self.psd[k]

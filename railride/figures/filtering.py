@@ -90,6 +90,16 @@ class BogiePlaneData:
         motion left, instant 1 half a period later.
     wheel_z_m : dict
         ``(panel, instant)`` -> heights of the two wheel centres [m].
+
+    Examples
+    --------
+    >>> d = fig04_data(PAPER_VEHICLE)
+    >>> d.wheel_x_m.round(6).tolist()  # ± a_b about the bogie centre
+    [1.28, -1.28]
+    >>> [round(float(np.ptp(d.wheel_z_m["a", i])), 9) for i in (0, 1)]  # (a) wheels level: the plane only bounces
+    [0.0, 0.0]
+    >>> [round(float(d.wheel_z_m["b", i].mean()), 2) for i in (0, 1)]  # (b) its centre stays put: it only pitches
+    [0.32, 0.32]
     """
 
     f_hz: float
@@ -102,7 +112,19 @@ class BogiePlaneData:
     wheel_z_m: dict[tuple[str, int], NDArray[np.float64]]
 
     def columns(self) -> dict[str, NDArray[np.float64]]:
-        """``x_m`` and the rail and plane heights of each panel and instant."""
+        """``x_m`` and the rail and plane heights of each panel and instant.
+
+        Returns
+        -------
+        dict of str to ndarray
+            ``x_m``, then ``rail_<panel><instant>_m`` and ``plane_<panel><instant>_m``, all on the grid ``x_m``.
+
+        Examples
+        --------
+        >>> cols = fig04_data(PAPER_VEHICLE).columns()
+        >>> list(cols)[:3], len(cols), {c.shape for c in cols.values()}
+        (['x_m', 'rail_a0_m', 'plane_a0_m'], 9, {(400,)})
+        """
         cols = {"x_m": self.x_m}
         for key in self.rail_m:
             cols[f"rail_{key[0]}{key[1]}_m"] = self.rail_m[key]
@@ -225,6 +247,15 @@ class PlaneSketchData:
     patterns : dict
         ``"symmetrical"`` and ``"antisymmetrical"`` -> signs of wheelsets 1–4
         (:data:`railride.geometric.PLANE_MOTIONS`).
+
+    Examples
+    --------
+    >>> d = fig06_data(PAPER_VEHICLE)
+    >>> d.kind, d.offsets_m.tolist()
+    ('pitch', [10.78, 8.22, -8.22, -10.78])
+    >>> signs = d.patterns["symmetrical"]
+    >>> signs == signs[::-1]  # in symmetrical pitch the rear bogie mirrors the front one
+    True
     """
 
     kind: str
@@ -233,7 +264,21 @@ class PlaneSketchData:
     patterns: dict[str, tuple[int, int, int, int]]
 
     def columns(self) -> dict[str, NDArray]:
-        """``wheelset``, ``d_m`` and the sign of each wheelset in each pattern."""
+        """``wheelset``, ``d_m`` and the sign of each wheelset in each pattern.
+
+        Returns
+        -------
+        dict of str to ndarray
+            Four columns of four rows (wheelsets 1–4).
+
+        Examples
+        --------
+        >>> cols = fig05_data(PAPER_VEHICLE).columns()
+        >>> list(cols)
+        ['wheelset', 'd_m', 'sign_symmetrical_bounce', 'sign_antisymmetrical_bounce']
+        >>> cols["sign_antisymmetrical_bounce"].tolist()
+        [1, 1, -1, -1]
+        """
         cols: dict[str, NDArray] = {"wheelset": np.arange(1, 5), "d_m": self.offsets_m}
         for sym, signs in self.patterns.items():
             cols[f"sign_{sym}_{self.kind}"] = np.array(signs)
@@ -386,6 +431,16 @@ class FilteringVelocityData:
     bounds : dict
         Equation -> ``((value_kmh, frequency name), ...)``: the bounds the paper's
         text quotes for the vehicle of Table 1 (empty for any other vehicle).
+
+    Examples
+    --------
+    >>> d = fig07_data(PAPER_VEHICLE)
+    >>> d.equations, d.freq
+    ((28, 29), {'bounce': 1.17, 'pitch': 1.53, 'bending': 8.0})
+    >>> d.bounds[28]
+    ((30.0, 'pitch'), (50.0, 'bending'))
+    >>> fig07_data(PAPER_VEHICLE.replace(carbody_mass=40e3)).bounds  # the text's bounds are for Table 1 only
+    {28: (), 29: ()}
     """
 
     equations: tuple[int, int]
@@ -394,7 +449,21 @@ class FilteringVelocityData:
     bounds: dict[int, tuple[tuple[float, str], ...]]
 
     def columns(self) -> dict[str, NDArray]:
-        """One row per velocity: ``equation``, ``frequency`` (name), ``f_hz``, ``n``, ``speed_kmh``."""
+        """One row per velocity: ``equation``, ``frequency`` (name), ``f_hz``, ``n``, ``speed_kmh``.
+
+        Returns
+        -------
+        dict of str to ndarray
+            Five equal-length columns.
+
+        Examples
+        --------
+        >>> cols = fig07_data(PAPER_VEHICLE).columns()
+        >>> rows = (cols["equation"] == 28) & (cols["frequency"] == "bending")
+        >>> v = cols["speed_kmh"][rows] * (2 * cols["n"][rows] + 1)  # eq. (28): V (2n + 1) = 4 a_b f
+        >>> bool(np.allclose(v, 4 * 1.28 * 8.0 * 3.6)), len(cols["n"])
+        (True, 93)
+        """
         fams = list(self.families.items())
         return {
             "equation": np.concatenate([np.full(f.n.size, eq) for (_, eq), f in fams]),
