@@ -199,7 +199,7 @@ def glue_values(values: Mapping[str, Any], *, digits: int = 4) -> str:
     Numbers are glued as plain Python ``int``/``float`` (so ``{glue:text}`name:.2f``` formats
     them) and strings as text. The returned listing, one ``name = value`` per line
     rounded to ``digits`` significant digits, is what the chapter prints in a
-    cell whose output is hidden in the HTML (tag ``remove-output``): nbval
+    cell hidden in the HTML (tag ``remove-cell``; glued values survive it): nbval
     compares it, so a changed number is reported by name.
 
     Parameters
