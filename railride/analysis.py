@@ -11,6 +11,10 @@ eqs. (28)–(31). Two steps, kept apart so each can be tested on its own:
   predicted filtering velocity of a set of :class:`~railride.geometric.FilterFamily`
   (any equations, any frequencies) and reports the distance.
 
+A third, :func:`track_minima`, follows the minima of a family of curves as a
+parameter changes (the bending frequency of Fig. 13), so that one can tell a
+minimum that moves with the parameter from one that stays put.
+
 Nothing here knows about vehicles: the functions work on any curve.
 """
 
@@ -26,7 +30,16 @@ from scipy.signal import find_peaks
 from railride._checks import positive_array, real_array, scalar
 from railride.geometric import FilterFamily
 
-__all__ = ["Minima", "FilterMatch", "local_minima", "match_filtering_velocities"]
+__all__ = [
+    "Minima",
+    "FilterMatch",
+    "MinimaChain",
+    "PeakDip",
+    "local_minima",
+    "match_filtering_velocities",
+    "track_minima",
+    "dip_between_peaks",
+]
 
 
 @dataclass(frozen=True)
@@ -44,6 +57,12 @@ class Minima:
     prominence : ndarray, shape (m,)
         Depth of each minimum below the lower of its two bounding maxima, in
         decades of ``y`` (``log=True``) or in units of ``y`` (``log=False``).
+
+    Examples
+    --------
+    >>> m = local_minima([0.0, 1.0, 2.0, 3.0, 4.0], [3.0, 1.0, 2.0, 0.5, 4.0])
+    >>> len(m), m.index.tolist(), m.value.tolist()
+    (2, [1, 3], [1.0, 0.5])
     """
 
     x: NDArray[np.float64]
@@ -59,7 +78,28 @@ class Minima:
 class FilterMatch:
     """A curve minimum and the predicted filtering velocity nearest to it.
 
-    ``distance_kmh = speed_kmh − predicted_kmh``.
+    Attributes
+    ----------
+    speed_kmh : float
+        Speed of the observed minimum [km/h].
+    predicted_kmh : float
+        The nearest filtering velocity [km/h].
+    equation : int
+        Its equation (28–31, see :class:`~railride.geometric.FilterFamily`).
+    n : int
+        Its order ``n``.
+    f_hz : float
+        The frequency it was computed at [Hz].
+    distance_kmh : float
+        ``speed_kmh − predicted_kmh`` [km/h].
+
+    Examples
+    --------
+    >>> import railride as rr
+    >>> fams = rr.filtering_velocities(rr.PAPER_VEHICLE, 1.17)
+    >>> m = match_filtering_velocities([82.0], fams)[0]
+    >>> m.equation, m.n, round(m.predicted_kmh, 1), round(m.distance_kmh, 1)
+    (31, 1, 80.0, 2.0)
     """
 
     speed_kmh: float
@@ -116,6 +156,16 @@ def local_minima(x: ArrayLike, y: ArrayLike, *, min_prominence: float = 0.0, log
         If the arrays are not one-dimensional of equal length ``>= 3``, ``x``
         is not strictly increasing, a value is not finite, ``y`` is not
         positive while ``log`` is true, or ``min_prominence`` is negative.
+
+    Examples
+    --------
+    A parabola sampled off its vertex: the refined location is the vertex.
+
+    >>> import numpy as np
+    >>> x = np.linspace(0.0, 1.0, 11)
+    >>> m = local_minima(x, 1.0 + (x - 0.43) ** 2)
+    >>> m.index.tolist(), round(float(m.x[0]), 6)
+    ([4], 0.43)
     """
     xa = real_array("x", x, "")
     ya = real_array("y", y, "", allow_empty=True)
@@ -164,6 +214,13 @@ def match_filtering_velocities(speeds_kmh: ArrayLike, families: Sequence[FilterF
     ValueError
         If ``families`` is empty or holds no velocity, an entry is not a
         ``FilterFamily``, or a speed is not finite and > 0.
+
+    Examples
+    --------
+    >>> import railride as rr
+    >>> fams = rr.filtering_velocities(rr.PAPER_VEHICLE, 8.0)
+    >>> [(m.equation, m.n, round(m.predicted_kmh, 1)) for m in match_filtering_velocities([150.0, 98.0], fams)]
+    [(28, 0, 147.5), (30, 5, 99.5)]
     """
     sp = positive_array("speeds_kmh", speeds_kmh, "km/h", allow_empty=True).ravel()
     fams = list(families)
@@ -183,3 +240,207 @@ def match_filtering_velocities(speeds_kmh: ArrayLike, families: Sequence[FilterF
         j = int(np.argmin(np.abs(pred - s)))
         out.append(FilterMatch(float(s), float(pred[j]), int(eq[j]), int(nn[j]), float(ff[j]), float(s - pred[j])))
     return tuple(out)
+
+
+@dataclass(frozen=True)
+class PeakDip:
+    """The two highest peaks of a sampled curve in a window and the lowest sample between them.
+
+    Attributes
+    ----------
+    x_peaks : tuple of float
+        Positions of the two peaks, in increasing ``x``.
+    y_peaks : tuple of float
+        Their values.
+    x_dip : float
+        Position of the lowest sample between them.
+    ratio : float
+        Its value over the lower of the two peaks (1 would be no dip at all).
+
+    Examples
+    --------
+    >>> d = dip_between_peaks([0, 1, 2, 3, 4, 5, 6], [1, 4, 2, 1, 3, 2, 1], -1, 7)
+    >>> d.x_peaks, d.y_peaks, d.x_dip
+    ((1.0, 4.0), (4.0, 3.0), 3.0)
+    >>> round(d.ratio, 4)  # the dip over the lower peak, 1 / 3
+    0.3333
+    """
+
+    x_peaks: tuple[float, float]
+    y_peaks: tuple[float, float]
+    x_dip: float
+    ratio: float
+
+
+def dip_between_peaks(x: ArrayLike, y: ArrayLike, lo: float, hi: float) -> PeakDip | None:
+    """How deep a sampled curve falls between its two highest local maxima inside ``lo < x < hi``.
+
+    Used on an acceleration PSD to tell a deep filtering notch between the
+    bounce and the pitch peak from a shallow saddle.
+
+    Parameters
+    ----------
+    x, y : array_like, shape (n,)
+        Samples, ``x`` strictly increasing, all finite, ``y > 0``.
+    lo, hi : float
+        The open window searched, ``lo < hi``.
+
+    Returns
+    -------
+    PeakDip or None
+        ``None`` if the window holds fewer than two strict local maxima (there
+        is no pair of peaks to compare).
+
+    Raises
+    ------
+    ValueError
+        If the arrays are not one-dimensional of equal length, not finite,
+        ``x`` is not increasing, ``y`` is not positive, or ``lo >= hi``.
+
+    Examples
+    --------
+    >>> x = np.linspace(0.0, 3.0, 301)
+    >>> y = 1.5 + np.cos(2 * np.pi * x)  # maxima at x = 1 and 2, minimum 0.5 at x = 1.5
+    >>> d = dip_between_peaks(x, y, 0.5, 2.5)
+    >>> round(d.x_dip, 3), round(d.ratio, 3)
+    (1.5, 0.2)
+    """
+    xa, ya = np.asarray(x, dtype=float), np.asarray(y, dtype=float)
+    if xa.ndim != 1 or ya.ndim != 1 or xa.size != ya.size:
+        raise ValueError(f"x and y must be one-dimensional of equal length, got shapes {xa.shape} and {ya.shape}")
+    if not (np.all(np.isfinite(xa)) and np.all(np.isfinite(ya))):
+        raise ValueError("x and y must be finite")
+    if np.any(np.diff(xa) <= 0):
+        raise ValueError("x must be strictly increasing")
+    if np.any(ya <= 0):
+        raise ValueError("y must be > 0")
+    if not float(lo) < float(hi):
+        raise ValueError(f"the window must have lo < hi, got ({lo!r}, {hi!r})")
+    inside = (xa > lo) & (xa < hi)
+    xw, yw = xa[inside], ya[inside]
+    peaks, _ = find_peaks(yw)
+    if peaks.size < 2:
+        return None
+    two = np.sort(peaks[np.argsort(yw[peaks])[-2:]])
+    dip = two[0] + int(np.argmin(yw[two[0] : two[1] + 1]))
+    return PeakDip(
+        x_peaks=(float(xw[two[0]]), float(xw[two[1]])),
+        y_peaks=(float(yw[two[0]]), float(yw[two[1]])),
+        x_dip=float(xw[dip]),
+        ratio=float(yw[dip] / yw[two].min()),
+    )
+
+
+@dataclass(frozen=True)
+class MinimaChain:
+    """One minimum followed across the values of a parameter.
+
+    Attributes
+    ----------
+    parameter : ndarray, shape (m,)
+        The parameter values at which the minimum was found, increasing.
+    x : ndarray, shape (m,)
+        Its location at each of them.
+    """
+
+    parameter: NDArray[np.float64]
+    x: NDArray[np.float64]
+
+    def __len__(self) -> int:
+        return int(self.x.size)
+
+    @property
+    def span(self) -> float:
+        """Range of the parameter over which the minimum was followed (0 for a single point)."""
+        return float(self.parameter[-1] - self.parameter[0])
+
+    @property
+    def rate(self) -> float:
+        """``d ln x / d ln parameter`` of a least-squares straight line through ``(ln parameter, ln x)``.
+
+        1 for a location proportional to the parameter, 0 for one that stays put.
+
+        Raises
+        ------
+        ValueError
+            If the chain holds fewer than two points, or a parameter or location is not > 0.
+        """
+        if self.x.size < 2:
+            raise ValueError("a rate needs a chain of at least two points")
+        if np.any(self.parameter <= 0) or np.any(self.x <= 0):
+            raise ValueError("a logarithmic rate needs positive parameters and locations")
+        return float(np.polyfit(np.log(self.parameter), np.log(self.x), 1)[0])
+
+
+def track_minima(
+    parameter: ArrayLike, locations: Sequence[ArrayLike], *, rel_tol: float = 0.03
+) -> tuple[MinimaChain, ...]:
+    """Follow the minima of a family of curves from one parameter value to the next.
+
+    At each parameter value, in increasing order, every chain still alive is
+    continued with the nearest minimum of the new curve if that lies within
+    ``rel_tol`` of the chain's last location (relative to that location) and
+    no earlier chain has taken it; a chain that finds none ends. Every minimum
+    that continues no chain starts a new one. Chains are continued in the order
+    they were started, so on a conflict the older chain wins.
+
+    Parameters
+    ----------
+    parameter : array_like, shape (p,)
+        The parameter values, strictly increasing and finite (e.g. bending frequencies).
+    locations : sequence of array_like
+        For each parameter value, the locations of the curve's minima (e.g.
+        ``local_minima(...).x``); may be empty. Finite.
+    rel_tol : float
+        Largest relative step of a minimum between neighbouring parameter values, > 0.
+
+    Returns
+    -------
+    tuple of MinimaChain
+        In the order they were started (by parameter value, then location).
+
+    Raises
+    ------
+    ValueError
+        If ``parameter`` is not one-dimensional, strictly increasing and finite,
+        ``locations`` does not hold one array per parameter value, a location is
+        not finite, or ``rel_tol`` is not finite and > 0.
+
+    Examples
+    --------
+    Two minima, one proportional to the parameter and one fixed:
+
+    >>> chains = track_minima([8.0, 8.1, 8.2], [[50.0, 100.0], [50.0, 101.25], [50.0, 102.5]])
+    >>> [(len(c), round(c.rate, 6)) for c in chains]
+    [(3, 0.0), (3, 1.0)]
+    """
+    p = np.asarray(parameter, dtype=float)
+    if p.ndim != 1 or p.size == 0 or not np.all(np.isfinite(p)) or np.any(np.diff(p) <= 0):
+        raise ValueError("parameter must be a non-empty one-dimensional, strictly increasing, finite array")
+    locs = [np.asarray(x, dtype=float).ravel() for x in locations]
+    if len(locs) != p.size:
+        raise ValueError(f"locations must hold one array per parameter value ({p.size}), got {len(locs)}")
+    if not all(np.all(np.isfinite(x)) for x in locs):
+        raise ValueError("locations must be finite")
+    tol = float(rel_tol)
+    if not np.isfinite(tol) or tol <= 0:
+        raise ValueError(f"rel_tol must be finite and > 0, got {rel_tol!r}")
+    chains: list[list[tuple[float, float]]] = []
+    live: list[list[tuple[float, float]]] = []
+    for pk, xs in zip(p, locs, strict=True):
+        taken: set[int] = set()
+        still = []
+        for chain in live:
+            last = chain[-1][1]
+            if xs.size == 0:
+                continue
+            j = int(np.argmin(np.abs(xs - last)))
+            if j not in taken and abs(xs[j] - last) <= tol * abs(last):
+                taken.add(j)
+                chain.append((float(pk), float(xs[j])))
+                still.append(chain)
+        for j in sorted(set(range(xs.size)) - taken):
+            chains.append([(float(pk), float(xs[j]))])
+            still.append(chains[-1])
+        live = still
+    return tuple(MinimaChain(*(np.array(v, dtype=float) for v in zip(*ch, strict=True))) for ch in chains)

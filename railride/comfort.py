@@ -21,6 +21,7 @@ from railride.response import (
     DEFAULT_STEP_HZ,
     POINTS,
     PointTransfer,
+    _integrate,
     _resonances,
     band_integrals,
     check_damped,
@@ -87,23 +88,45 @@ def comfort_grid(
     grid is refined where its modes ask for it (:func:`~railride.response.resolving_grid`:
     at least 4 steps across every half-power width). With ``speed_kmh`` as
     well, it also has at least 4 steps per ripple period of the wheelset
-    delays at the lowest speed, and it is halved until N_MVZ on every other
-    node agrees within 0.2 % (:func:`~railride.response.resolved_transfer`):
+    delays at the lowest speed, and it is halved until halving it once more
+    changes N_MVZ by at most 0.05 % (:func:`~railride.response.resolved_transfer`):
     this is the grid :func:`comfort_index` solves a vehicle on.
+
+    Parameters
+    ----------
+    bands_hz : dict
+        ``{"C": (lo, hi), "B1": (lo, hi), "B2": (lo, hi)}`` [Hz], ``lo < hi``.
+    df_hz : float
+        Largest spacing [Hz], from 1e-5 to :data:`MAX_DF_HZ`.
+    vehicle : Vehicle, optional
+        Refine for its modes.
+    speed_kmh : float or array, optional
+        With ``vehicle``: refine for the lowest of these speeds and check the result a posteriori.
+    weighting : WeightingConstants
+        The weighting of the a-posteriori check.
+
+    Returns
+    -------
+    ndarray
+        Strictly increasing frequencies [Hz], every band edge among them.
 
     Raises
     ------
+    TypeError
+        If ``vehicle`` is not a Vehicle, or ``speed_kmh`` is given without one.
     ValueError
         For a malformed band, a spacing outside 1e-5–0.1 Hz, a speed out of
         range, or a vehicle with an undamped mode.
-    TypeError
-        If ``vehicle`` is not a Vehicle, or ``speed_kmh`` is given without one.
 
     Examples
     --------
     >>> f = comfort_grid()
-    >>> float(f[0]), float(f[-1]), len(f)
-    (0.5, 20.0, 489)
+    >>> float(f[0]), float(f[-1]), f.size, bool(10.0 in f)
+    (0.5, 20.0, 489, True)
+    >>> import railride as rr
+    >>> light = rr.PAPER_VEHICLE.replace(secondary_vertical_damping=1e3, primary_vertical_damping=1e3)
+    >>> comfort_grid(vehicle=light).size > f.size  # refined around its sharp bounce and pitch resonances
+    True
     """
     step = _step(df_hz)
     edges = sorted({e for lo, hi in _checked_bands(bands_hz).values() for e in (lo, hi)})
@@ -124,7 +147,25 @@ def comfort_grid(
 
 @dataclass(frozen=True)
 class ComfortIndex:
-    """Partial comfort index N_MVZ at the three carbody points, for one speed or an array of speeds."""
+    """Partial comfort index N_MVZ at the three carbody points, for one speed or an array of speeds.
+
+    Attributes
+    ----------
+    speed_kmh : float or ndarray
+        Running speed(s) [km/h], as given.
+    C, B1, B2 : float or ndarray
+        N_MVZ at the carbody centre and above the front and rear bogies
+        (eqs. 26–27); arrays of the speed's shape for several speeds.
+    track : str
+        Track quality.
+
+    Examples
+    --------
+    >>> import railride as rr
+    >>> ci = rr.comfort_index(rr.PAPER_VEHICLE, 250.0)
+    >>> round(ci.C, 2), round(ci.B1, 2), round(ci.B2, 2), ci.track
+    (1.92, 1.86, 2.02, 'low')
+    """
 
     speed_kmh: float | NDArray[np.float64]
     C: float | NDArray[np.float64]
@@ -133,7 +174,20 @@ class ComfortIndex:
     track: str = field(default="low")
 
     def as_dict(self) -> dict[str, float | list[float]]:
-        """``{"C": …, "B1": …, "B2": …}`` with plain Python numbers (for JSON)."""
+        """``{"C": …, "B1": …, "B2": …}`` with plain Python numbers (for JSON).
+
+        Returns
+        -------
+        dict of str to float or list of float
+            A float per point for one speed, a (nested) list for an array of speeds.
+
+        Examples
+        --------
+        >>> import railride as rr
+        >>> ci = rr.comfort_index(rr.PAPER_VEHICLE, [200.0, 300.0])
+        >>> {k: [round(x, 2) for x in v] for k, v in ci.as_dict().items()}
+        {'C': [0.84, 1.93], 'B1': [1.4, 1.94], 'B2': [1.46, 2.44]}
+        """
         return {k: np.asarray(getattr(self, k)).tolist() for k in POINTS}
 
 
@@ -179,7 +233,7 @@ def comfort_index(
     Returns
     -------
     ComfortIndex
-        Finite values, floats for one speed, arrays for an array of speeds.
+        N_MVZ at C, B1 and B2; floats for one speed, arrays of the speed's shape otherwise.
 
     Raises
     ------
@@ -194,9 +248,16 @@ def comfort_index(
 
     Examples
     --------
-    >>> from railride import PAPER_VEHICLE
-    >>> round(comfort_index(PAPER_VEHICLE, 250.0, "low").C, 2)
-    1.92
+    >>> import railride as rr
+    >>> ci = comfort_index(rr.PAPER_VEHICLE, 250.0, "low")
+    >>> print(f"C {ci.C:.2f}, B1 {ci.B1:.2f}, B2 {ci.B2:.2f}")
+    C 1.92, B1 1.86, B2 2.02
+
+    A transfer solved once serves many speeds:
+
+    >>> t = rr.point_transfer(rr.PAPER_VEHICLE, comfort_grid())
+    >>> comfort_index(t, [200.0, 300.0]).C.round(2)
+    array([0.84, 1.93])
     """
     bands_hz = _checked_bands(bands_hz)
     if not isinstance(weighting, WeightingConstants):
@@ -221,6 +282,30 @@ def comfort_index(
     return _result(speeds, track, mean_square)
 
 
+def _index_on_grid(
+    transfer: PointTransfer,
+    speed_kmh: ArrayLike,
+    track: str = "low",
+    bands_hz: dict[str, tuple[float, float]] = DEFAULT_BANDS_HZ,
+    weighting: WeightingConstants = EN12299_WB,
+) -> ComfortIndex:
+    """N_MVZ by the trapezoid rule of :func:`comfort_index` on the transfer's grid, *without* its accuracy checks.
+
+    Only for studies of that accuracy (the grid-convergence table of the book evaluates deliberately coarse
+    grids); the inputs are validated and the result is finite, but whether the grid resolves the response is
+    exactly what such a study measures, so it is not checked here.
+    """
+    if not isinstance(transfer, PointTransfer):
+        raise TypeError(f"transfer must be a PointTransfer, got {type(transfer).__name__}")
+    bands = _checked_bands(bands_hz)
+    speeds = _checks.speed_kmh(speed_kmh)
+    f = transfer.f_hz
+    out, _ = _integrate(transfer, speeds, track_coefficient(track), [bands[k] for k in POINTS],
+                        weighting_gain(f, "ab", weighting) ** 2)
+    _checks.finite_result("the comfort index", out, f"speed_kmh = {_checks.show(speed_kmh)}")
+    return _result(speeds, track, out.reshape(speeds.shape + (3,)))
+
+
 def _result(speeds: NDArray[np.float64], track: str, mean_square: NDArray[np.float64]) -> ComfortIndex:
     n_mv = 6 * norm.ppf(0.95) * np.sqrt(mean_square)
     values = {k: (float(n_mv[..., i]) if n_mv.ndim == 1 else n_mv[..., i]) for i, k in enumerate(POINTS)}
@@ -238,12 +323,29 @@ COMFORT_SCALE = (
 
 
 def comfort_category(n_mv: float) -> str:
-    """Comfort class of Table 2 for an index value (``ValueError`` if negative or not finite).
+    """Comfort class of Table 2 for an index value (see :data:`COMFORT_SCALE`).
+
+    Parameters
+    ----------
+    n_mv : float
+        A comfort index N_MV (or N_MVZ), finite and >= 0.
+
+    Returns
+    -------
+    str
+        The class; a value on a bound belongs to the class above it.
+
+    Raises
+    ------
+    TypeError
+        If ``n_mv`` is not one real number.
+    ValueError
+        If ``n_mv`` is negative or not finite.
 
     Examples
     --------
-    >>> comfort_category(1.92)
-    'comfortable'
+    >>> comfort_category(0.8), comfort_category(1.92), comfort_category(2.0)
+    ('very comfortable', 'comfortable', 'medium')
     """
     value = _checks.scalar("comfort index n_mv", n_mv, "")
     if not np.isfinite(value) or value < 0:

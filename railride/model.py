@@ -37,13 +37,13 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from numpy.typing import NDArray
+from numpy.typing import ArrayLike, NDArray
 
 from railride import _checks
 from railride.beam import bending_frequency, modal_mass, mode_shape, mode_slope
 from railride.vehicle import Vehicle
 
-__all__ = ["DOF_NAMES", "SystemMatrices", "system_matrices", "point_output_vectors"]
+__all__ = ["DOF_NAMES", "SystemMatrices", "system_matrices", "output_vectors", "point_output_vectors"]
 
 DOF_NAMES = ("z_c", "theta_c", "T_c", "z_b1", "theta_b1", "z_b2", "theta_b2")
 """Names of the seven coordinates, in the order of ``p``."""
@@ -53,8 +53,28 @@ DOF_NAMES = ("z_c", "theta_c", "T_c", "z_b1", "theta_b1", "z_b2", "theta_b2")
 class SystemMatrices:
     """Matrices of eq. (17): ``M p'' + C p' + K p = P z_w' + R z_w``.
 
-    ``M``, ``C``, ``K`` are 7×7; ``P`` (velocity input) and ``R`` (displacement
-    input) are 7×4, one column per wheelset.
+    Rows and columns of the 7×7 matrices follow :data:`DOF_NAMES`; the four
+    columns of ``P`` and ``R`` are wheelsets 1–4, front to rear.
+
+    Attributes
+    ----------
+    M : ndarray, shape (7, 7)
+        Mass matrix (diagonal; the bending entry is the modal mass ``m_mc``).
+    C : ndarray, shape (7, 7)
+        Damping matrix, symmetric.
+    K : ndarray, shape (7, 7)
+        Stiffness matrix, symmetric positive definite.
+    P : ndarray, shape (7, 4)
+        Input matrix of the track velocity ``z_w'`` (primary dampers).
+    R : ndarray, shape (7, 4)
+        Input matrix of the track level ``z_w`` (primary springs).
+
+    Examples
+    --------
+    >>> import railride as rr
+    >>> s = rr.system_matrices(rr.PAPER_VEHICLE)
+    >>> s.M.shape, s.R.shape
+    ((7, 7), (7, 4))
     """
 
     M: NDArray[np.float64]
@@ -91,10 +111,13 @@ def system_matrices(vehicle: Vehicle) -> SystemMatrices:
 
     Examples
     --------
-    >>> from railride import PAPER_VEHICLE
-    >>> s = system_matrices(PAPER_VEHICLE)
-    >>> s.M.shape, s.P.shape, bool((s.K == s.K.T).all())
-    ((7, 7), (7, 4), True)
+    >>> import numpy as np
+    >>> import railride as rr
+    >>> s = system_matrices(rr.PAPER_VEHICLE)
+    >>> bool(np.allclose(s.K, s.K.T)), bool(np.all(np.linalg.eigvalsh(s.K) > 0))
+    (True, True)
+    >>> s.M[0, 0] == rr.PAPER_VEHICLE.carbody_mass
+    np.True_
     """
     v = _checks.vehicle("vehicle", vehicle)
     m_mc, k_mc, c_mc = _bending_constants(v)
@@ -135,15 +158,74 @@ def system_matrices(vehicle: Vehicle) -> SystemMatrices:
     return SystemMatrices(M=M, C=C, K=K, P=P, R=R)
 
 
+def output_vectors(vehicle: Vehicle, x_m: ArrayLike) -> NDArray[np.float64]:
+    """Rows map ``p`` to the vertical deflection ``w_c(x)`` of the carbody at positions ``x_m`` (eq. 7).
+
+    ``w_c(x) = z_c + (x − L_c/2) theta_c + X_c(x) T_c``: the rigid bounce, the
+    rigid pitch about the centre and the first bending mode; the bogie
+    coordinates do not enter.
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+    x_m : array_like
+        Positions along the carbody [m], measured from its rear end, each in ``[0, L_c]``.
+
+    Returns
+    -------
+    ndarray, shape ``x_m.shape + (7,)``
+        ``output_vectors(v, x) @ p`` is ``w_c(x)`` for the coordinates ``p`` (order of :data:`DOF_NAMES`).
+
+    Raises
+    ------
+    TypeError
+        If ``vehicle`` is not a Vehicle or ``x_m`` not real numbers.
+    ValueError
+        If a position is not finite or lies outside the carbody, ``0 <= x_m <= L_c``.
+
+    Examples
+    --------
+    >>> from railride import PAPER_VEHICLE
+    >>> rows = output_vectors(PAPER_VEHICLE, [0.0, 13.0])
+    >>> rows.shape, rows[:, :2].tolist()
+    ((2, 7), [[1.0, -13.0], [1.0, 0.0]])
+    """
+    vehicle = _checks.vehicle("vehicle", vehicle)
+    x = _checks.real_array("x_m", x_m, "m", allow_empty=True)
+    length = vehicle.carbody_length
+    bad = ~np.isfinite(x) | (x < 0.0) | (x > length)
+    if np.any(bad):
+        first = x[bad].flat[0] if x.ndim else x.item()
+        raise ValueError(f"x_m must be finite and within the carbody, 0 <= x_m <= L_c = {length:g} m, got {first!r}")
+    out = np.zeros((*x.shape, 7))
+    out[..., 0] = 1.0
+    out[..., 1] = x - length / 2
+    out[..., 2] = mode_shape(vehicle, x)
+    return out
+
+
 def point_output_vectors(vehicle: Vehicle) -> NDArray[np.float64]:
     """Rows map ``p`` to the vertical displacement of the carbody at C, B1, B2 (eqs. 22–23).
 
-    ``w_c(x) = z_c + (x − L_c/2) theta_c + X_c(x) T_c`` at ``x = L_c/2, l_1, l_2``.
+    :func:`output_vectors` at ``x = L_c/2, l_1, l_2``.
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+        Supplies ``L_c``, the support positions ``l_1, l_2`` and the mode shape.
+
+    Returns
+    -------
+    ndarray, shape (3, 7)
+        Row ``k`` gives ``w_c`` at point C, B1, B2 as a linear form in the
+        coordinates of :data:`DOF_NAMES`; only the carbody columns are non-zero.
+
+    Examples
+    --------
+    >>> import railride as rr
+    >>> point_output_vectors(rr.PAPER_VEHICLE)[:, :3].round(3)  # columns z_c, theta_c, T_c
+    array([[ 1.   ,  0.   ,  1.237],
+           [ 1.   ,  9.5  , -0.774],
+           [ 1.   , -9.5  , -0.774]])
     """
-    vehicle = _checks.vehicle("vehicle", vehicle)
-    x = np.array([vehicle.carbody_length / 2, *vehicle.support_positions])
-    out = np.zeros((3, 7))
-    out[:, 0] = 1.0
-    out[:, 1] = x - vehicle.carbody_length / 2
-    out[:, 2] = mode_shape(vehicle, x)
-    return out
+    return output_vectors(vehicle, [vehicle.carbody_length / 2, *vehicle.support_positions])

@@ -38,6 +38,8 @@ __all__ = [
     "resolving_grid",
     "resolved_transfer",
     "DEFAULT_STEP_HZ",
+    "HALVING_TOLERANCE",
+    "POSTERIORI_TOLERANCE",
 ]
 
 POINTS = ("C", "B1", "B2")
@@ -50,14 +52,21 @@ TAIL_GRADING = 8
 """Away from a resonance the automatic grid (:func:`resolving_grid`) steps at most ``d / 8``, ``d`` the distance
 to the resonance frequency, so the tails of the peak are followed as closely as its top."""
 
+HALVING_TOLERANCE = 5e-4
+"""Accuracy of a vehicle's grid, checked after integrating: N_MVZ (or the rms) on the grid and on the grid
+halved (a node inserted in every interval) must agree within 0.05 %, half the book's 0.1 % guarantee. The grid
+is halved until they do (at most :data:`MAX_REFINEMENTS` times), and the result on the grid that passed is
+returned, so the guarantee is verified, not assumed, for every vehicle."""
+
 POSTERIORI_TOLERANCE = 2e-3
-"""Accuracy checked after integrating: N_MVZ (or the rms) on the grid and on every other node of it must agree
-within 0.2 %. For the trapezoid rule the difference is about three times the error of the full grid, so halving
-the grid then changes the result by about 0.05 %, half the book's 0.1 % tolerance. A vehicle's grid is halved
-until it passes (at most :data:`MAX_REFINEMENTS` times); a transfer that fails is refused."""
+"""Accuracy check of a transfer built by hand (``PointTransfer(...)`` without modes, so the a-priori rules of
+:func:`check_resolved` cannot be applied): the result on the grid and on every other node of it must agree
+within 0.2 %; a transfer that fails is refused. A transfer from :func:`point_transfer` is checked a priori
+instead (resonances and delay ripple resolved). Only the vehicle itself gets the verified 0.1 % guarantee
+(:data:`HALVING_TOLERANCE`): pass the vehicle, or solve on ``comfort_grid(vehicle=..., speed_kmh=...)``."""
 
 MAX_REFINEMENTS = 4
-"""Largest number of halvings of a vehicle's grid when the a-posteriori check asks for it."""
+"""Largest number of halvings of a vehicle's grid when the check asks for it."""
 
 MAX_NODES = 400_000
 """Largest grid a vehicle is solved on (the 0.5–20 Hz band at 5e-5 Hz)."""
@@ -87,6 +96,19 @@ class PointTransfer:
         them to check that every mode is damped and the grid resolves it. A
         transfer built by hand has ``None``, and the integrals check their
         accuracy a posteriori instead (:data:`POSTERIORI_TOLERANCE`).
+
+    Raises
+    ------
+    ValueError
+        If ``f_hz`` is not a valid grid, ``h`` is not finite of shape ``(3, 4, n_f)``,
+        or the half wheelbases are not finite, non-zero, ``|a_b| < |a_c|`` of one sign.
+
+    Examples
+    --------
+    >>> import railride as rr
+    >>> t = rr.point_transfer(rr.PAPER_VEHICLE, [1.0, 2.0, 4.0])
+    >>> t.h.shape, t.frf(250.0).shape, t.frf([100.0, 200.0]).shape
+    ((3, 4, 3), (3, 3), (2, 3, 3))
     """
 
     f_hz: NDArray[np.float64]
@@ -113,23 +135,58 @@ class PointTransfer:
 
     @property
     def omega(self) -> NDArray[np.float64]:
-        """Angular frequencies [rad/s]."""
+        """Angular frequencies ``omega = 2π f`` [rad/s].
+
+        Examples
+        --------
+        >>> import railride as rr
+        >>> rr.point_transfer(rr.PAPER_VEHICLE, [1.0, 2.0]).omega.round(4)
+        array([ 6.2832, 12.5664])
+        """
         return 2 * np.pi * self.f_hz
 
     @property
     def wheelset_offsets(self) -> NDArray[np.float64]:
-        """``d_j`` for wheelsets 1–4 [m]: ``a_c + a_b, a_c − a_b, −a_c + a_b, −a_c − a_b``."""
+        """``d_j`` for wheelsets 1–4 [m]: ``a_c + a_b, a_c − a_b, −a_c + a_b, −a_c − a_b``.
+
+        Examples
+        --------
+        >>> import railride as rr
+        >>> rr.point_transfer(rr.PAPER_VEHICLE, [1.0]).wheelset_offsets
+        array([ 10.78,   8.22,  -8.22, -10.78])
+        """
         return np.array(wheelset_offsets(self.a_c, self.a_b))
 
     @property
     def delay_period_hz(self) -> float:
-        """Period [Hz per (m/s)] of the ripple of the longest wheelset delay: ``V / (2 (|a_c| + |a_b|))`` at 1 m/s."""
+        """Period [Hz per (m/s)] of the ripple of the longest wheelset delay: ``V / (2 (|a_c| + |a_b|))`` at 1 m/s.
+
+        Examples
+        --------
+        >>> import railride as rr
+        >>> t = rr.point_transfer(rr.PAPER_VEHICLE, [1.0])
+        >>> round(t.delay_period_hz * 20 / 3.6, 4)  # at 20 km/h, in Hz
+        0.2577
+        """
         return 1.0 / (2 * (abs(self.a_c) + abs(self.a_b)))
 
     def reversed(self) -> PointTransfer:
         """The same vehicle running the other way: every wheelset delay changes sign.
 
         By the mirror symmetry of the vehicle this swaps the responses at B1 and B2.
+
+        Returns
+        -------
+        PointTransfer
+            Same grid and ``h``, with ``a_c`` and ``a_b`` negated.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> import railride as rr
+        >>> t = rr.point_transfer(rr.PAPER_VEHICLE, [1.0, 2.0])
+        >>> bool(np.allclose(t.reversed().frf(250.0)[1], t.frf(250.0)[2]))  # B1 backwards is B2 forwards
+        True
         """
         return PointTransfer(self.f_hz, self.h, -self.a_c, -self.a_b, self.resonances)
 
@@ -141,7 +198,30 @@ class PointTransfer:
         four delays factor into ``A = exp(i omega a_c / V)`` and
         ``B = exp(i omega a_b / V)``: ``H_k = A (h_k1 B + h_k2 B̄) + Ā (h_k3 B + h_k4 B̄)``,
         two complex exponentials per speed and frequency instead of four.
-        Shape ``speed.shape + (3, n_f)``.
+
+        Parameters
+        ----------
+        speed_kmh : array_like
+            Running speed(s) [km/h], finite and > 0.
+
+        Returns
+        -------
+        ndarray of complex
+            ``H_k`` (m of carbody per m of track), shape ``speed.shape + (3, n_f)``.
+
+        Raises
+        ------
+        ValueError
+            If a speed is not finite and > 0.
+
+        Examples
+        --------
+        >>> import railride as rr
+        >>> t = rr.point_transfer(rr.PAPER_VEHICLE, [1.0, 2.0])
+        >>> abs(t.frf(250.0)).round(3)  # rows C, B1, B2; columns 1 Hz, 2 Hz
+        array([[2.163, 0.09 ],
+               [2.152, 1.374],
+               [2.689, 1.333]])
         """
         slowness = (self.omega / speed_ms(speed_kmh)[..., None])[..., None, :]  # (..., 1, n_f) rad/m
         a = np.exp(1j * self.a_c * slowness)
@@ -150,7 +230,31 @@ class PointTransfer:
         return a * (h1 * b + h2 * b.conj()) + a.conj() * (h3 * b + h4 * b.conj())
 
     def acceleration_frf(self, speed_kmh: ArrayLike) -> NDArray[np.complex128]:
-        """Acceleration response of C, B1, B2 per unit track level, ``−omega² H_k(omega, V)`` [1/s²]."""
+        """Acceleration response of C, B1, B2 per unit track level, ``−omega² H_k(omega, V)``.
+
+        Parameters
+        ----------
+        speed_kmh : array_like
+            Running speed(s) [km/h], finite and > 0.
+
+        Returns
+        -------
+        ndarray of complex
+            [(m/s²) per m], shape ``speed.shape + (3, n_f)``.
+
+        Raises
+        ------
+        ValueError
+            If a speed is not finite and > 0.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> import railride as rr
+        >>> t = rr.point_transfer(rr.PAPER_VEHICLE, [1.0, 2.0])
+        >>> bool(np.allclose(t.acceleration_frf(250.0), -t.omega**2 * t.frf(250.0)))
+        True
+        """
         return -(self.omega**2) * self.frf(speed_kmh)
 
 
@@ -167,7 +271,8 @@ def point_transfer(vehicle: Vehicle, f_hz: ArrayLike) -> PointTransfer:
     after checking that it is well conditioned: the mass-normalised dynamic
     stiffness ``M^-1/2 (K − omega² M + i omega C) M^-1/2`` must have a
     (Frobenius-norm) condition number below
-    :data:`~railride._checks.MAX_CONDITION_NUMBER` at every node.
+    :data:`~railride._checks.MAX_CONDITION_NUMBER` at every node. The result
+    serves every speed (see :meth:`PointTransfer.frf`).
 
     Parameters
     ----------
@@ -191,9 +296,10 @@ def point_transfer(vehicle: Vehicle, f_hz: ArrayLike) -> PointTransfer:
 
     Examples
     --------
-    >>> from railride import PAPER_VEHICLE
-    >>> point_transfer(PAPER_VEHICLE, [1.0, 8.0]).h.shape
-    (3, 4, 2)
+    >>> import railride as rr
+    >>> t = point_transfer(rr.PAPER_VEHICLE, rr.comfort_grid())
+    >>> t.f_hz[0], t.f_hz[-1], t.h.shape
+    (np.float64(0.5), np.float64(20.0), (3, 4, 489))
     """
     vehicle = _checks.vehicle("vehicle", vehicle)
     f = frequency_grid("f_hz", f_hz)
@@ -243,7 +349,21 @@ def acceleration_psd(transfer: PointTransfer, speed_kmh: ArrayLike, track: str =
     """PSD of the vertical acceleration at C, B1, B2, ``G(omega) omega⁴ |H_k|²`` (eqs. 22–23).
 
     Units (m/s²)² per rad/s in the paper's convention, ``sigma² = (1/pi) ∫_0^∞ G d omega``
-    (see :mod:`railride.track`), on the transfer's grid. Shape ``speed.shape + (3, n_f)``.
+    (see :mod:`railride.track`), on the transfer's grid.
+
+    Parameters
+    ----------
+    transfer : PointTransfer
+        From :func:`point_transfer`.
+    speed_kmh : array_like
+        Running speed(s) [km/h] within :data:`~railride._checks.SPEED_RANGE_KMH`.
+    track : {"low", "high"}
+        Track quality (eq. 2).
+
+    Returns
+    -------
+    ndarray
+        PSD [(m/s²)² / (rad/s)], shape ``speed.shape + (3, n_f)``, rows C, B1, B2.
 
     Raises
     ------
@@ -255,9 +375,10 @@ def acceleration_psd(transfer: PointTransfer, speed_kmh: ArrayLike, track: str =
 
     Examples
     --------
-    >>> from railride import PAPER_VEHICLE
-    >>> acceleration_psd(point_transfer(PAPER_VEHICLE, [1.0, 8.0]), [100.0, 200.0]).shape
-    (2, 3, 2)
+    >>> import railride as rr
+    >>> t = rr.point_transfer(rr.PAPER_VEHICLE, [1.0, 2.0, 4.0])
+    >>> acceleration_psd(t, [200.0, 250.0]).shape
+    (2, 3, 3)
     """
     transfer = _transfer(transfer, "acceleration_psd")
     a = track_coefficient(track)
@@ -317,6 +438,22 @@ def resolving_grid(
     split evenly where a resonance ``(name, f_n, zeta)`` asks for finer steps:
     at most ``2 zeta f_n / STEPS_PER_HALF_POWER_WIDTH`` across its half-power
     width and at most ``d / TAIL_GRADING`` at a distance ``d`` from ``f_n``.
+
+    Parameters
+    ----------
+    edges_hz : array_like
+        Band edges [Hz]; each becomes a node.
+    df_hz : float
+        Largest spacing [Hz].
+    resonances : tuple of (name, frequency_hz, damping_ratio)
+        The modes to resolve (as in :attr:`PointTransfer.resonances`).
+    delay_period_hz : float or None
+        Ripple period of the wheelset delays at the lowest speed [Hz], or ``None``.
+
+    Returns
+    -------
+    ndarray
+        Strictly increasing frequencies [Hz].
 
     Examples
     --------
@@ -449,9 +586,10 @@ def band_integrals(
     """``(1/pi) ∫ G_k(omega) |W(omega)|² d omega`` over the band of each point k (trapezoid rule).
 
     ``gain2`` is the squared weighting on the grid (``None``: unweighted).
-    Checks the grid before (:func:`check_resolved`) and after integrating
-    (the square root of the result on every other node agrees within
-    :data:`POSTERIORI_TOLERANCE`), and refuses a non-finite result. Shape
+    Checks the grid before integrating (:func:`check_resolved`), refuses a
+    non-finite result and, for a transfer built by hand (no modes to check
+    the grid against), compares with every other node
+    (:data:`POSTERIORI_TOLERANCE`). Shape
     ``speed.shape + (3,)``.
     """
     speeds = checked_speed_kmh(speed_kmh)
@@ -459,7 +597,8 @@ def band_integrals(
     check_resolved(transfer, speeds, bands, remedy)
     out, change = _integrate(transfer, speeds, a, bands, gain2)
     _checks.finite_result(what, out, f"speed_kmh = {_checks.show(speed_kmh)}")
-    _posteriori(change, what, remedy)
+    if transfer.resonances is None:  # built by hand: no modes to check the grid against
+        _posteriori(change, what, remedy)
     return out.reshape(speeds.shape + (3,))
 
 
@@ -475,9 +614,39 @@ def resolved_transfer(
     """Solve ``vehicle`` on a grid that passes every accuracy check for ``bands`` at ``speed_kmh``.
 
     Starts from :func:`resolving_grid` (band edges as nodes, resonances and
-    delay ripple resolved a priori) and halves the grid until the a-posteriori
-    check passes. ``gain(f)`` gives the squared weighting on a grid (``None``:
-    unweighted). Returns the transfer and its band integrals (flattened speeds, 3).
+    delay ripple resolved a priori), then solves the grid and the grid halved
+    and compares: while they differ by more than :data:`HALVING_TOLERANCE` the
+    halved grid becomes the grid. Returns the grid that passed. ``gain(f)``
+    gives the squared weighting on a grid (``None``: unweighted).
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+    bands : list of (lo, hi)
+        The band of each point C, B1, B2 [Hz].
+    speed_kmh : float or array
+        Running speeds [km/h].
+    df_hz : float
+        Largest spacing of the starting grid [Hz].
+    gain : callable or None
+        ``gain(f_hz)`` gives the squared weighting on a grid.
+    what : str
+        Names the result in error messages.
+    track : {"low", "high"}
+
+    Returns
+    -------
+    transfer : PointTransfer
+        The vehicle solved on the accepted grid.
+    integrals : ndarray, shape (n_speeds, 3)
+        ``(1/pi) ∫ G_k |W|² d omega`` per (flattened) speed and point.
+
+    Examples
+    --------
+    >>> import railride as rr
+    >>> t, ms = resolved_transfer(rr.PAPER_VEHICLE, [(0.5, 20.0)] * 3, 250.0, 0.04)
+    >>> t.f_hz.size, ms.shape
+    (489, (1, 3))
 
     Raises
     ------
@@ -493,15 +662,28 @@ def resolved_transfer(
     edges = sorted({e for lo, hi in bands for e in (lo, hi)})
     f = resolving_grid(edges, df_hz, resonances, delay)
     a = track_coefficient(track)
-    for _ in range(MAX_REFINEMENTS + 1):
-        transfer = _solve(vehicle, f, resonances)
-        out, change = _integrate(transfer, speeds, a, bands, None if gain is None else gain(f))
+
+    def solved(grid: NDArray[np.float64]) -> tuple[PointTransfer, NDArray[np.float64]]:
+        transfer = _solve(vehicle, grid, resonances)
+        out, _ = _integrate(transfer, speeds, a, bands, None if gain is None else gain(grid))
         _checks.finite_result(what, out, f"speed_kmh = {_checks.show(speed_kmh)}")
-        if np.all(change <= POSTERIORI_TOLERANCE) or 2 * f.size > MAX_NODES:
+        return transfer, out
+
+    transfer, out = solved(f)
+    for _ in range(MAX_REFINEMENTS + 1):
+        finer = np.sort(np.concatenate([f, (f[1:] + f[:-1]) / 2]))
+        transfer_2, out_2 = solved(finer)
+        with np.errstate(all="ignore"):
+            change = np.where(out_2 > 0, np.abs(np.sqrt(out / out_2) - 1), 0.0)
+        if np.all(change <= HALVING_TOLERANCE):
+            return transfer, out
+        if 2 * finer.size > MAX_NODES:
             break
-        f = np.sort(np.concatenate([f, (f[1:] + f[:-1]) / 2]))
-    _posteriori(change, what, f"even on {f.size} nodes; this vehicle's response is too sharp to integrate")
-    return transfer, out
+        f, transfer, out = finer, transfer_2, out_2
+    raise ValueError(
+        f"{what} is not converged even on {finer.size} nodes: halving the grid still changes it by "
+        f"{100 * float(np.nanmax(change)):.2g} %; this vehicle's response is too sharp to integrate"
+    )
 
 
 def rms_acceleration(
@@ -512,33 +694,42 @@ def rms_acceleration(
 ) -> NDArray[np.float64]:
     """RMS vertical acceleration at C, B1, B2, ``sqrt((1/pi) ∫ G_k d omega)`` (eqs. 24–25) [m/s²].
 
+    Integrates :func:`acceleration_psd` over ``band_hz`` by the trapezoid rule in ``omega``.
+
     Parameters
     ----------
     model : Vehicle or PointTransfer
-        A vehicle (solved on :func:`resolving_grid` over the band, fine enough
-        for its modes and the speeds) or a transfer already solved.
-    speed_kmh : float or array
+        A vehicle (solved on a grid fine enough for its modes and the speeds,
+        :func:`resolved_transfer`) or a transfer from :func:`point_transfer`.
+    speed_kmh : array_like
         Running speed(s) [km/h] within :data:`~railride._checks.SPEED_RANGE_KMH`.
     track : {"low", "high"}
-    band_hz : (lower, upper), optional
-        Integration band [Hz]; default the transfer's whole grid, or
-        :data:`DEFAULT_BAND_HZ` for a vehicle. Both edges must be grid nodes.
+        Track quality (eq. 2).
+    band_hz : (float, float), optional
+        Integration band [Hz]; both edges must be nodes of the transfer's grid.
+        Default: the transfer's whole grid, or :data:`DEFAULT_BAND_HZ` for a vehicle.
 
     Returns
     -------
-    ndarray, shape ``speed.shape + (3,)``
+    ndarray
+        RMS acceleration [m/s²], shape ``speed.shape + (3,)`` (C, B1, B2).
+        Unweighted; the comfort index weights it (:func:`railride.comfort_index`).
 
     Raises
     ------
     TypeError
         For a model that is neither a Vehicle nor a PointTransfer, or a speed of the wrong type.
     ValueError
-        For a speed or band out of range, an undamped mode, or a grid that does not resolve the response.
+        If the band is not ``lo < hi`` with both edges on grid nodes, for an unknown ``track``, a speed out
+        of range, an undamped mode, or a grid that does not resolve the response.
 
     Examples
     --------
-    >>> from railride import PAPER_VEHICLE
-    >>> rms_acceleration(PAPER_VEHICLE, 250.0).shape
+    >>> import railride as rr
+    >>> t = rr.point_transfer(rr.PAPER_VEHICLE, rr.comfort_grid())
+    >>> rms_acceleration(t, 250.0).round(3)  # 0.5–20 Hz
+    array([0.236, 0.346, 0.425])
+    >>> rms_acceleration(t, 250.0, band_hz=(0.5, 10.0)).shape
     (3,)
     """
     if isinstance(model, Vehicle):

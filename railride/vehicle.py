@@ -139,6 +139,11 @@ MAX_FILE_BYTES = 1_000_000
 def parameter_ranges_columns() -> dict[str, list[str]]:
     """:data:`PARAMETER_RANGES` as table columns (field, Table 1 value, lowest, highest, unit, reason) for the book.
 
+    Returns
+    -------
+    dict of str to list of str
+        One column per heading, one row per field, numbers formatted with ``:g``.
+
     Examples
     --------
     >>> cols = parameter_ranges_columns()
@@ -188,13 +193,69 @@ class Vehicle:
     Construction validates every field and raises ``TypeError`` (not a real
     number) or ``ValueError`` (outside :data:`PARAMETER_RANGES`, or breaking
     one of :data:`RELATIONS`) naming the field, the value and the rule.
-    Derive variants with :meth:`replace` or :meth:`with_bending_frequency`.
+    Derive variants with :meth:`replace` or :meth:`with_bending_frequency`. The secondary and primary suspension
+    values are the totals per bogie and per wheelset (both sides of the
+    vehicle), as Table 1 states them.
+
+    Attributes
+    ----------
+    carbody_mass : float
+        ``m_c`` [kg].
+    carbody_length : float
+        ``L_c`` [m].
+    carbody_inertia : float
+        Pitch moment of inertia ``J_c`` [kg m²].
+    bending_stiffness : float
+        Flexural rigidity ``EI`` of the carbody beam [N m²].
+    bending_damping_ratio : float
+        Modal damping ratio ``zeta_c`` of the first bending mode, ``0 <= zeta_c <= 0.2``
+        (not in the paper; see the module docstring).
+    bogie_mass : float
+        ``m_b`` [kg].
+    bogie_inertia : float
+        Bogie pitch moment of inertia ``J_b`` [kg m²].
+    carbody_wheelbase : float
+        Distance between the bogie pivots ``2 a_c`` [m]; ``2 a_c + 2 a_b < L_c``.
+    bogie_wheelbase : float
+        Distance between the wheelsets of a bogie ``2 a_b`` [m], shorter than ``2 a_c``.
+    h_carbody : float
+        Distance ``h_c`` of the secondary suspension plane from the carbody's neutral fibre [m].
+    h_bogie : float
+        Distance ``h_b`` of the secondary suspension plane from the bogie's centre of gravity [m].
+    secondary_vertical_stiffness : float
+        ``2 k_zc`` [N/m] per bogie.
+    secondary_vertical_damping : float
+        ``2 c_zc`` [N s/m] per bogie.
+    secondary_longitudinal_stiffness : float
+        ``2 k_xc`` [N/m] per bogie.
+    secondary_longitudinal_damping : float
+        ``2 c_xc`` [N s/m] per bogie.
+    primary_vertical_stiffness : float
+        ``2 k_zb`` [N/m] per wheelset.
+    primary_vertical_damping : float
+        ``2 c_zb`` [N s/m] per wheelset.
+
+    Raises
+    ------
+    TypeError
+        If a value is not a real number (a bool, a string, None, complex).
+    ValueError
+        If a value is not finite or outside its :data:`PARAMETER_RANGES` (the
+        message names the field, the value and the range, with the reason), or
+        if the fields break one of :data:`RELATIONS`: wheelsets beyond the
+        carbody ends, overlapping bogies, a radius of gyration outside
+        0.1–0.5 L_c, a first bending frequency outside 1–200 Hz.
 
     Examples
     --------
-    >>> PAPER_VEHICLE.replace(carbody_mass=40e3).carbody_mass
-    40000.0
-    >>> PAPER_VEHICLE.replace(carbody_length=1e200)  # doctest: +ELLIPSIS
+    >>> import railride as rr
+    >>> rr.PAPER_VEHICLE.carbody_mass, rr.PAPER_VEHICLE.a_c
+    (34000.0, 9.5)
+    >>> rr.PAPER_VEHICLE.replace(bogie_wheelbase=4.0, carbody_wheelbase=3.5)
+    Traceback (most recent call last):
+    ...
+    ValueError: bogie_wheelbase (2 a_b) must be shorter than carbody_wheelbase (2 a_c), ...
+    >>> rr.PAPER_VEHICLE.replace(carbody_length=1e200)  # doctest: +ELLIPSIS
     Traceback (most recent call last):
     ...
     ValueError: carbody_length = 1e+200 m is above the largest accepted value, 50 m (...)
@@ -252,28 +313,65 @@ class Vehicle:
 # -- derived geometry -------------------------------------------------
     @property
     def a_c(self) -> float:
-        """Half the carbody wheelbase, a_c [m]."""
+        """Half the carbody wheelbase, a_c [m].
+
+        Examples
+        --------
+        >>> import railride as rr
+        >>> rr.PAPER_VEHICLE.a_c
+        9.5
+        """
         return self.carbody_wheelbase / 2
 
     @property
     def a_b(self) -> float:
-        """Half the bogie wheelbase, a_b [m]."""
+        """Half the bogie wheelbase, a_b [m].
+
+        Examples
+        --------
+        >>> import railride as rr
+        >>> rr.PAPER_VEHICLE.a_b
+        1.28
+        """
         return self.bogie_wheelbase / 2
 
     @property
     def mass_per_length(self) -> float:
-        """Beam mass per unit length, rho_c = m_c / L_c [kg/m]."""
+        """Beam mass per unit length, rho_c = m_c / L_c [kg/m].
+
+        Examples
+        --------
+        >>> import railride as rr
+        >>> round(rr.PAPER_VEHICLE.mass_per_length, 1)
+        1307.7
+        """
         return self.carbody_mass / self.carbody_length
 
     @property
     def support_positions(self) -> tuple[float, float]:
-        """Carbody support points l_1, l_2 = L_c/2 ± a_c [m], measured from the rear end."""
+        """Carbody support points l_1, l_2 = L_c/2 ± a_c [m], measured from the rear end.
+
+        Examples
+        --------
+        >>> import railride as rr
+        >>> rr.PAPER_VEHICLE.support_positions  # front bogie (1), rear bogie (2)
+        (22.5, 3.5)
+        """
         half = self.carbody_length / 2
         return (half + self.a_c, half - self.a_c)
 
     @property
     def wheelset_offsets(self) -> tuple[float, float, float, float]:
-        """Longitudinal positions of wheelsets 1–4 ahead of the carbody centre [m] (eq. 1)."""
+        """Longitudinal positions of wheelsets 1–4 ahead of the carbody centre [m] (eq. 1).
+
+        ``a_c + a_b, a_c − a_b, −a_c + a_b, −a_c − a_b``, front to rear.
+
+        Examples
+        --------
+        >>> import railride as rr
+        >>> rr.PAPER_VEHICLE.wheelset_offsets
+        (10.78, 8.22, -8.22, -10.78)
+        """
         return wheelset_offsets(self.a_c, self.a_b)
 
     # -- variants ----------------------------------------------------------
@@ -282,6 +380,33 @@ class Vehicle:
 
         Unknown names are refused (``ValueError``), listed compactly: at most
         four, then "and N more".
+
+        Parameters
+        ----------
+        **changes : float
+            New values by field name (SI units).
+
+        Returns
+        -------
+        Vehicle
+            A new vehicle; this one is unchanged.
+
+        Raises
+        ------
+        TypeError
+            If a new value is not a real number.
+        ValueError
+            If a name is not a field, or a new value breaks a rule of :class:`Vehicle`.
+
+        Examples
+        --------
+        >>> import railride as rr
+        >>> rr.PAPER_VEHICLE.replace(carbody_mass=40e3).carbody_mass
+        40000.0
+        >>> rr.PAPER_VEHICLE.replace(mass=1.0)
+        Traceback (most recent call last):
+        ...
+        ValueError: unknown vehicle parameter(s): mass
         """
         unknown = sorted(set(changes) - {f.name for f in fields(self)})
         if unknown:
@@ -289,11 +414,47 @@ class Vehicle:
         return dataclasses.replace(self, **changes)
 
     def with_bending_frequency(self, f_hz: float) -> Vehicle:
-        """Return a copy whose free–free bending frequency is ``f_hz`` (EI from eq. 9)."""
+        """Return a copy whose free–free bending frequency is ``f_hz`` (EI from eq. 9).
+
+        Only ``bending_stiffness`` changes (see :func:`railride.bending_stiffness_for`).
+
+        Parameters
+        ----------
+        f_hz : float
+            Free–free bending frequency of the carbody beam [Hz], > 0.
+
+        Returns
+        -------
+        Vehicle
+
+        Raises
+        ------
+        ValueError
+            If ``f_hz`` is not a single finite number > 0.
+
+        Examples
+        --------
+        >>> import railride as rr
+        >>> round(rr.bending_frequency(rr.PAPER_VEHICLE.with_bending_frequency(12.0)), 6)
+        12.0
+        """
         return self.replace(bending_stiffness=bending_stiffness_for(self, f_hz))
 
     def as_dict(self) -> dict[str, float]:
-        """Field name to value, for JSON output and override files."""
+        """Field name to value, for JSON output and override files.
+
+        Returns
+        -------
+        dict of str to float
+            Every field, in declaration order.
+
+        Examples
+        --------
+        >>> import railride as rr
+        >>> d = rr.PAPER_VEHICLE.as_dict()
+        >>> len(d), d["bogie_mass"]
+        (17, 3200.0)
+        """
         return dataclasses.asdict(self)
 
 
@@ -356,16 +517,36 @@ def load_overrides(path: str | Path) -> dict[str, Any]:
 
     The file must be a regular file (not a directory, device or FIFO) of at
     most :data:`MAX_FILE_BYTES`, checked before it is read; UTF-8 text; valid
-    JSON or TOML, holding one table of names and values.
+    JSON or TOML, holding one table of names and values. The names and values
+    are not checked here; :func:`vehicle_from_file` applies them.
+
+    Parameters
+    ----------
+    path : str or Path
+        A ``.json`` or ``.toml`` file (UTF-8) holding one table of ``name = value`` pairs.
+
+    Returns
+    -------
+    dict
+        The table as read.
 
     Raises
     ------
+    TypeError
+        If ``path`` is not a string or a path.
     ValueError
         Naming the file and the problem (missing, too large, not a regular
         file, not UTF-8, not valid, nested too deeply, a number too long, not a
         table); no message is longer than 300 characters.
-    TypeError
-        If ``path`` is not a string or a path.
+
+    Examples
+    --------
+    >>> import pathlib, tempfile
+    >>> with tempfile.TemporaryDirectory() as tmp:
+    ...     path = pathlib.Path(tmp, "heavier.toml")
+    ...     _ = path.write_text("carbody_mass = 40.0e3", encoding="utf-8")
+    ...     load_overrides(path)
+    {'carbody_mass': 40000.0}
     """
     if not isinstance(path, (str, os.PathLike)):
         raise TypeError(f"vehicle file must be a path (str or Path), got {type(path).__name__}")
@@ -399,15 +580,33 @@ def vehicle_from_file(path: str | Path, base: Vehicle = PAPER_VEHICLE) -> Vehicl
     Every error is a ``ValueError`` that names the file, and the key where
     there is one: unknown keys (listed compactly), values that are not real
     numbers, values outside :data:`PARAMETER_RANGES`, impossible geometry.
+    This is what ``python -m railride ... --vehicle FILE`` reads.
+
+    Parameters
+    ----------
+    path : str or Path
+        A ``.json`` or ``.toml`` file of field names and SI values.
+    base : Vehicle
+        The vehicle the overrides apply to.
+
+    Returns
+    -------
+    Vehicle
+
+    Raises
+    ------
+    ValueError
+        If the file is refused by :func:`load_overrides`, or a name is unknown or
+        a value breaks a rule of :class:`Vehicle` (the message names the file and the key).
 
     Examples
     --------
-    >>> import tempfile, pathlib
-    >>> with tempfile.TemporaryDirectory() as d:
-    ...     p = pathlib.Path(d) / "v.toml"
-    ...     _ = p.write_text("bogie_mass = 3000.0")
-    ...     vehicle_from_file(p).bogie_mass
-    3000.0
+    >>> import pathlib, tempfile
+    >>> with tempfile.TemporaryDirectory() as tmp:
+    ...     path = pathlib.Path(tmp, "stiffer.json")
+    ...     _ = path.write_text('{"primary_vertical_stiffness": 3.0e6}', encoding="utf-8")
+    ...     vehicle_from_file(path).primary_vertical_stiffness
+    3000000.0
     """
     overrides: Mapping[str, Any] = load_overrides(path)
     where = short(str(path), 100)

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from railride import PAPER_VEHICLE, filtering_velocities
-from railride.analysis import FilterMatch, local_minima, match_filtering_velocities
+from railride.analysis import FilterMatch, dip_between_peaks, local_minima, match_filtering_velocities
 from railride.geometric import FilterFamily
 
 
@@ -122,3 +122,108 @@ def test_match_filtering_velocities_rejects_bad_input_with_value_error(speeds, f
     fams = filtering_velocities(PAPER_VEHICLE, 1.17) if families is None else families
     with pytest.raises(ValueError):
         match_filtering_velocities(speeds, fams)
+
+
+def test_dip_between_two_cosine_peaks_is_at_the_trough_with_the_closed_form_depth():
+    # y = 1.5 + cos(2 pi x): maxima 2.5 at x = 1, 2; minimum 0.5 at x = 1.5, so the dip is 0.5 / 2.5 = 0.2
+    x = np.linspace(0.0, 3.0, 301)
+    d = dip_between_peaks(x, 1.5 + np.cos(2 * np.pi * x), 0.5, 2.5)
+    assert d.x_peaks == pytest.approx((1.0, 2.0)) and d.x_dip == pytest.approx(1.5)
+    assert d.ratio == pytest.approx(0.2, rel=1e-12)
+
+
+def test_dip_uses_the_two_highest_peaks_in_the_window_and_ignores_small_ripples():
+    x = np.linspace(0.0, 4.0, 4001)
+    peaks = np.exp(-((x - 1) ** 2) / 0.02) + 2 * np.exp(-((x - 3) ** 2) / 0.02)
+    y = peaks + 0.05 + 0.01 * np.exp(-((x - 2) ** 2) / 1e-3)
+    d = dip_between_peaks(x, y, 0.2, 3.8)
+    assert d.x_peaks == pytest.approx((1.0, 3.0), abs=2e-3)
+    assert d.ratio < 0.1  # the 0.01 ripple at x = 2 is not one of the two peaks
+
+
+def test_dip_is_none_without_two_peaks_in_the_window():
+    x = np.linspace(0.0, 3.0, 301)
+    assert dip_between_peaks(x, 1.5 + np.cos(2 * np.pi * x), 0.5, 1.4) is None
+
+
+@pytest.mark.parametrize(
+    ("x", "y", "window", "message"),
+    [([0, 1, 2], [1, 2], (0, 2), "equal length"), ([0, 2, 1], [1, 2, 1], (0, 2), "increasing"),
+     ([0, 1, 2], [1, -2, 1], (0, 2), "> 0"), ([0, 1, 2], [1, 2, 1], (2, 0), "lo < hi")],
+)
+def test_dip_refuses_malformed_curves(x, y, window, message):
+    with pytest.raises(ValueError, match=message):
+        dip_between_peaks(x, y, *window)
+# --- track_minima: minima followed across a parameter -------------------------------------------------------------
+
+
+def _notch_curves(params, x, centres):
+    """Curves with notches at ``centres(p)`` for each parameter value (the minima are known in closed form)."""
+    out = []
+    for p in params:
+        y = np.ones_like(x)
+        for c in centres(p):
+            y *= 1 - 0.99 * np.exp(-((x - c) ** 2) / 0.5)
+        out.append(y)
+    return out
+
+
+def test_a_minimum_proportional_to_the_parameter_is_followed_with_rate_one_and_a_fixed_one_with_rate_zero():
+    from railride.analysis import track_minima
+
+    params = np.round(np.arange(7.0, 10.001, 0.1), 1)
+    x = np.linspace(20.0, 250.0, 4601)
+    curves = _notch_curves(params, x, lambda p: (60.0, 15.0 * p))  # a fixed notch and one moving with p
+    locations = [local_minima(x, y, min_prominence=0.3).x for y in curves]
+    chains = track_minima(params, locations, rel_tol=0.03)
+    assert len(chains) == 2
+    fixed, moving = sorted(chains, key=lambda c: c.rate)
+    assert fixed.span == pytest.approx(3.0) and moving.span == pytest.approx(3.0)
+    np.testing.assert_allclose(fixed.x, 60.0, atol=0.01)
+    np.testing.assert_allclose(moving.x, 15.0 * params, atol=0.01)
+    assert fixed.rate == pytest.approx(0.0, abs=1e-3)
+    assert moving.rate == pytest.approx(1.0, abs=1e-3)
+
+
+def test_a_minimum_that_jumps_more_than_the_tolerance_starts_a_new_chain():
+    from railride.analysis import track_minima
+
+    # 100 -> 102 is a 2 % step (followed); 102 -> 110 is 7.8 % (a new chain)
+    chains = track_minima([1.0, 2.0, 3.0], [[100.0], [102.0], [110.0]], rel_tol=0.03)
+    assert [c.x.tolist() for c in chains] == [[100.0, 102.0], [110.0]]
+    assert [c.parameter.tolist() for c in chains] == [[1.0, 2.0], [3.0]]
+
+
+def test_two_chains_competing_for_one_minimum_leave_it_to_the_older_and_the_other_ends():
+    from railride.analysis import track_minima
+
+    # at p = 2 one minimum at 100.5 lies within 3 % of both chains (100 and 101): the first-started one takes it
+    chains = track_minima([1.0, 2.0], [[100.0, 101.0], [100.5]], rel_tol=0.03)
+    assert [c.x.tolist() for c in chains] == [[100.0, 100.5], [101.0]]
+
+
+def test_a_curve_without_minima_ends_every_chain():
+    from railride.analysis import track_minima
+
+    chains = track_minima([1.0, 2.0, 3.0], [[50.0], [], [50.0]])
+    assert [c.parameter.tolist() for c in chains] == [[1.0], [3.0]]
+    with pytest.raises(ValueError):
+        _ = chains[0].rate  # a single point has no rate
+
+
+@pytest.mark.parametrize(
+    ("params", "locations", "kwargs"),
+    [
+        ([1.0, 1.0], [[1.0], [1.0]], {}),  # not strictly increasing
+        ([1.0, 2.0], [[1.0]], {}),  # one array missing
+        ([1.0, np.nan], [[1.0], [1.0]], {}),
+        ([1.0, 2.0], [[1.0], [np.inf]], {}),
+        ([1.0, 2.0], [[1.0], [1.0]], {"rel_tol": 0.0}),
+        ([], [], {}),
+    ],
+)
+def test_track_minima_rejects_bad_input_with_value_error(params, locations, kwargs):
+    from railride.analysis import track_minima
+
+    with pytest.raises(ValueError):
+        track_minima(params, locations, **kwargs)

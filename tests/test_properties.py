@@ -108,13 +108,14 @@ def test_every_accepted_vehicle_gives_a_finite_index_or_names_its_undamped_mode(
 
 
 @given(DAMPED, SPEEDS)
-def test_halving_the_grid_of_an_accepted_vehicle_changes_the_index_by_under_0_1_percent(vehicle, speeds):
+def test_refining_the_grid_of_an_accepted_vehicle_changes_the_index_by_under_0_1_percent(vehicle, speeds):
     f = rr.comfort_grid(vehicle=vehicle, speed_kmh=speeds)
     ours = rr.comfort_index(vehicle, speeds)
-    finer = rr.comfort_index(rr.point_transfer(vehicle, _halved(f)), speeds)
+    # the library checks one halving (0.05 %); here the grid is halved twice, which it never computed
+    finer = rr.comfort_index(rr.point_transfer(vehicle, _halved(_halved(f))), speeds)
     for p in rr.POINTS:
         change = np.max(np.abs(np.asarray(getattr(ours, p)) / np.asarray(getattr(finer, p)) - 1))
-        assert change < 1e-3, f"{p}: halving the grid changes N_MVZ by {100 * change:.3f} % ({f.size} nodes)"
+        assert change < 1e-3, f"{p}: a four times finer grid changes N_MVZ by {100 * change:.3f} % ({f.size} nodes)"
 
 
 @given(DAMPED, SPEEDS)
