@@ -339,6 +339,12 @@ class MinimaChain:
         The parameter values at which the minimum was found, increasing.
     x : ndarray, shape (m,)
         Its location at each of them.
+
+    Examples
+    --------
+    >>> chain = MinimaChain(np.array([7.0, 8.0, 10.0]), np.array([70.0, 80.0, 100.0]))
+    >>> len(chain), chain.span, round(chain.rate, 6)  # a location proportional to the parameter
+    (3, 3.0, 1.0)
     """
 
     parameter: NDArray[np.float64]
@@ -349,7 +355,15 @@ class MinimaChain:
 
     @property
     def span(self) -> float:
-        """Range of the parameter over which the minimum was followed (0 for a single point)."""
+        """Range of the parameter over which the minimum was followed (0 for a single point).
+
+        Examples
+        --------
+        >>> MinimaChain(np.array([7.0, 7.5, 8.5]), np.array([60.0, 61.0, 61.5])).span
+        1.5
+        >>> MinimaChain(np.array([8.0]), np.array([60.0])).span
+        0.0
+        """
         return float(self.parameter[-1] - self.parameter[0])
 
     @property
@@ -362,6 +376,18 @@ class MinimaChain:
         ------
         ValueError
             If the chain holds fewer than two points, or a parameter or location is not > 0.
+
+        Examples
+        --------
+        >>> f_c = np.array([7.0, 8.0, 10.0])
+        >>> abs(MinimaChain(f_c, np.array([21.6, 21.6, 21.6])).rate) < 1e-12  # a minimum that stays put
+        True
+        >>> round(MinimaChain(f_c, 2.0 * f_c**2).rate, 6)  # x ~ parameter²
+        2.0
+        >>> MinimaChain(np.array([8.0]), np.array([60.0])).rate
+        Traceback (most recent call last):
+        ...
+        ValueError: a rate needs a chain of at least two points
         """
         if self.x.size < 2:
             raise ValueError("a rate needs a chain of at least two points")

@@ -127,6 +127,14 @@ class Fig09Data:
     resonances_hz : dict
         The carbody bounce, pitch and bending frequencies marked on the figure.
     track : str
+
+    Examples
+    --------
+    >>> d = fig09_data(PAPER_VEHICLE, speeds_kmh=[100.0, 200.0], f_hz=[1.17, 1.53, 8.0])
+    >>> d.psd.shape  # (speed, point C/B1/B2, frequency)
+    (2, 3, 3)
+    >>> d.resonances_hz, d.track
+    ({'bounce': 1.17, 'pitch': 1.53, 'bending': 8.0}, 'low')
     """
 
     f_hz: NDArray[np.float64]
@@ -136,12 +144,60 @@ class Fig09Data:
     track: str
 
     def at(self, speed_kmh: float, f_hz: float) -> NDArray[np.float64]:
-        """PSD at C, B1, B2 at the sampled speed and frequency nearest the ones given, shape (3,)."""
+        """PSD at C, B1, B2 at the sampled speed and frequency nearest the ones given.
+
+        Parameters
+        ----------
+        speed_kmh : float
+            Speed [km/h]; the nearest one of ``self.speed_kmh`` is used.
+        f_hz : float
+            Frequency [Hz]; the nearest one of ``self.f_hz`` is used.
+
+        Returns
+        -------
+        ndarray, shape (3,)
+            PSD [(m/s²)²/(rad/s)] at C, B1, B2.
+
+        Examples
+        --------
+        >>> d = fig09_data(PAPER_VEHICLE, speeds_kmh=[100.0, 200.0], f_hz=[1.17, 1.53, 8.0])
+        >>> p = d.at(200.0, 1.53)  # pitch at 200 km/h: its node is at the centre C
+        >>> p.shape, bool(p[1] > 100 * p[0])
+        ((3,), True)
+        >>> bool(np.all(d.at(190.0, 1.5) == p))  # the nearest samples
+        True
+        """
         j = int(np.argmin(np.abs(self.speed_kmh - speed_kmh)))
         return self.psd[j, :, int(np.argmin(np.abs(self.f_hz - f_hz)))]
 
     def band_share(self, speed_kmh: float, lo_hz: float, hi_hz: float) -> NDArray[np.float64]:
-        """Highest PSD within ``[lo_hz, hi_hz]`` over the highest PSD overall, at C, B1, B2, shape (3,)."""
+        """Highest PSD within ``[lo_hz, hi_hz]`` over the highest PSD overall, at C, B1, B2.
+
+        Parameters
+        ----------
+        speed_kmh : float
+            Speed [km/h]; the nearest one of ``self.speed_kmh`` is used.
+        lo_hz, hi_hz : float
+            The band [Hz], both ends included.
+
+        Returns
+        -------
+        ndarray, shape (3,)
+            The ratio at C, B1, B2, in (0, 1]; 1 where the band holds the highest peak.
+
+        Raises
+        ------
+        ValueError
+            If no frequency of ``self.f_hz`` lies in the band.
+
+        Examples
+        --------
+        >>> d = fig09_data(PAPER_VEHICLE, speeds_kmh=[250.0])
+        >>> d.band_share(250.0, 6.5, 9.5).round(2).tolist()  # the bending band: large at C, small at the bogies
+        [0.39, 0.07, 0.03]
+        >>> d.band_share(250.0, 0.0, 25.0).tolist()  # a band holding the whole grid
+        [1.0, 1.0, 1.0]
+        """
         p = self.psd[int(np.argmin(np.abs(self.speed_kmh - speed_kmh)))]
         band = (self.f_hz >= lo_hz) & (self.f_hz <= hi_hz)
         if not band.any():
@@ -149,7 +205,23 @@ class Fig09Data:
         return p[:, band].max(axis=1) / p.max(axis=1)
 
     def columns(self) -> dict[str, NDArray[np.float64]]:
-        """Long format: one row per (speed, frequency), one PSD column per point."""
+        """Long format: one row per (speed, frequency), one PSD column per point.
+
+        Returns
+        -------
+        dict of str to ndarray
+            ``speed_kmh, f_hz, psd_C_m2s4_per_rads, psd_B1_m2s4_per_rads, psd_B2_m2s4_per_rads``,
+            each of length ``n_v * n_f``, speed by speed.
+
+        Examples
+        --------
+        >>> d = fig09_data(PAPER_VEHICLE, speeds_kmh=[100.0, 200.0], f_hz=[1.0, 8.0, 20.0])
+        >>> cols = d.columns()
+        >>> cols["speed_kmh"].tolist(), cols["f_hz"].tolist()
+        ([100.0, 100.0, 100.0, 200.0, 200.0, 200.0], [1.0, 8.0, 20.0, 1.0, 8.0, 20.0])
+        >>> bool(np.all(cols["psd_B1_m2s4_per_rads"] == d.psd[:, 1, :].ravel()))
+        True
+        """
         n_v, _, n_f = self.psd.shape
         cols = {"speed_kmh": np.repeat(self.speed_kmh, n_f), "f_hz": np.tile(self.f_hz, n_v)}
         for k, p in enumerate(POINTS):
@@ -200,7 +272,26 @@ def fig09_data(
 
 
 def plot_fig09(data: Fig09Data):
-    """Fig. 9: the PSD at C, B1 and B2 (three rows, shared axes), one line per speed, resonances dotted."""
+    """Fig. 9: the PSD at C, B1 and B2 (three rows, shared axes), one line per speed, resonances dotted.
+
+    Parameters
+    ----------
+    data : Fig09Data
+        From :func:`fig09_data`.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+
+    Examples
+    --------
+    >>> fig = plot_fig09(fig09_data(PAPER_VEHICLE, speeds_kmh=[100.0, 200.0], f_hz=np.linspace(0.5, 20.0, 40)))
+    >>> [ax.get_title() for ax in fig.axes]
+    ['(a) point C', '(b) point B1', '(c) point B2']
+    >>> [len(ax.get_lines()) for ax in fig.axes]  # two speeds and three resonance markers per panel
+    [5, 5, 5]
+    >>> plt.close(fig)
+    """
     fig, ax = paper_figure(9, 3, 1, figsize=(7.0, 8.0), sharex=True, sharey=True)
     shades = plt.cm.viridis(np.linspace(0.0, 0.85, data.speed_kmh.size))
     for k, point in enumerate(POINTS):
@@ -266,6 +357,14 @@ class PeakScan:
     f_top_hz : ndarray, shape (n_v, 3)
     band : ndarray of str, shape (n_v, 3)
         ``"bounce"``, ``"pitch"``, ``"bending"`` or ``"other"``.
+
+    Examples
+    --------
+    >>> scan = dominant_peaks(PAPER_VEHICLE, speeds_kmh=[60.0, 250.0])
+    >>> scan.f_top_hz.shape  # (speed, point C/B1/B2)
+    (2, 3)
+    >>> scan.band.tolist()  # bounce rules the centre C, pitch the front bogie B1
+    [['bounce', 'pitch', 'bounce'], ['bounce', 'pitch', 'pitch']]
     """
 
     speed_kmh: NDArray[np.float64]
@@ -273,7 +372,18 @@ class PeakScan:
     band: NDArray[np.str_]
 
     def counts(self) -> dict[str, list[int]]:
-        """``{point: [n bounce, n pitch, n bending, n other]}``: at how many speeds each band holds the top."""
+        """At how many speeds each band holds the highest peak, point by point.
+
+        Returns
+        -------
+        dict of str to list of int
+            ``{point: [n bounce, n pitch, n bending, n other]}``; each list sums to ``n_v``.
+
+        Examples
+        --------
+        >>> dominant_peaks(PAPER_VEHICLE, speeds_kmh=[60.0, 250.0]).counts()
+        {'C': [2, 0, 0, 0], 'B1': [0, 2, 0, 0], 'B2': [1, 1, 0, 0]}
+        """
         names = ("bounce", "pitch", "bending", "other")
         return {p: [int(np.sum(self.band[:, k] == n)) for n in names] for k, p in enumerate(POINTS)}
 
@@ -424,6 +534,14 @@ class Fig10Data:
     track : str
     n_max : int
         Largest ``n`` of ``families``.
+
+    Examples
+    --------
+    >>> d = fig10_data(PAPER_VEHICLE, speeds_kmh=[100.0, 200.0])
+    >>> d.psd.shape, d.n_max  # (speed, point, resonance)
+    ((2, 3, 3), 30)
+    >>> [(f.equation, round(float(f.speed_kmh[0]), 1)) for f in d.families["bending"]][2:]  # eqs. (30)-(31) at 8 Hz
+    [(30, 1094.4), (31, 547.2)]
     """
 
     speed_kmh: NDArray[np.float64]
@@ -435,15 +553,74 @@ class Fig10Data:
     n_max: int
 
     def curve(self, point: str, mode: str) -> NDArray[np.float64]:
-        """The PSD at ``point`` at the frequency of ``mode`` against speed."""
+        """The PSD at ``point`` at the frequency of ``mode`` against speed.
+
+        Parameters
+        ----------
+        point : {"C", "B1", "B2"}
+        mode : {"bounce", "pitch", "bending"}
+
+        Returns
+        -------
+        ndarray, shape (n_v,)
+            PSD [(m/s²)²/(rad/s)].
+
+        Raises
+        ------
+        ValueError
+            If ``point`` or ``mode`` is not one of those listed (from :meth:`tuple.index`).
+
+        Examples
+        --------
+        >>> d = fig10_data(PAPER_VEHICLE, speeds_kmh=[200.0])
+        >>> at_c, at_b1 = d.curve("C", "pitch"), d.curve("B1", "pitch")
+        >>> at_c.shape, bool(at_b1[0] > 100 * at_c[0])  # pitch hardly moves the centre C
+        ((1,), True)
+        """
         return self.psd[:, POINTS.index(point), _MODES.index(mode)]
 
     def label(self, point: str, mode: str) -> str:
-        """``"C, 1.17 Hz"``: the point and the frequency of a curve."""
+        """``"C, 1.17 Hz"``: the point and the frequency of a curve.
+
+        Parameters
+        ----------
+        point : str
+            Written as given.
+        mode : {"bounce", "pitch", "bending"}
+
+        Returns
+        -------
+        str
+
+        Raises
+        ------
+        KeyError
+            If ``mode`` is not a key of ``resonances_hz``.
+
+        Examples
+        --------
+        >>> d = fig10_data(PAPER_VEHICLE, speeds_kmh=[100.0])
+        >>> d.label("B1", "pitch"), d.label("C", "bending")
+        ('B1, 1.53 Hz', 'C, 8 Hz')
+        """
         return f"{point}, {self.resonances_hz[mode]:.3g} Hz"
 
     def columns(self) -> dict[str, NDArray[np.float64]]:
-        """``speed_kmh`` and one PSD column per curve of the figure."""
+        """``speed_kmh`` and one PSD column per curve of the figure (``CURVES_FIG10``).
+
+        Returns
+        -------
+        dict of str to ndarray
+            ``speed_kmh, psd_C_bounce_m2s4_per_rads, psd_B1_pitch_m2s4_per_rads,
+            psd_B2_pitch_m2s4_per_rads, psd_C_bending_m2s4_per_rads``, each of length ``n_v``.
+
+        Examples
+        --------
+        >>> d = fig10_data(PAPER_VEHICLE, speeds_kmh=[100.0, 200.0])
+        >>> cols = d.columns()
+        >>> len(cols), bool(np.all(cols["psd_B2_pitch_m2s4_per_rads"] == d.curve("B2", "pitch")))
+        (5, True)
+        """
         cols = {"speed_kmh": self.speed_kmh}
         for point, mode in CURVES_FIG10:
             cols[f"psd_{point}_{mode}_m2s4_per_rads"] = self.curve(point, mode)
@@ -505,7 +682,26 @@ def _mark_filtering(ax, families: Sequence[FilterFamily], lo: float, hi: float) 
 
 
 def plot_fig10(data: Fig10Data):
-    """Fig. 10: three rows (bounce at C, pitch at B1 and B2, bending at C) against speed, filtering ticks on top."""
+    """Fig. 10: three rows (bounce at C, pitch at B1 and B2, bending at C) against speed, filtering ticks on top.
+
+    Parameters
+    ----------
+    data : Fig10Data
+        From :func:`fig10_data`.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+
+    Examples
+    --------
+    >>> fig = plot_fig10(fig10_data(PAPER_VEHICLE, speeds_kmh=np.linspace(100.0, 200.0, 11)))
+    >>> [ax.get_title() for ax in fig.axes]
+    ['(a) bounce frequency 1.17 Hz', '(b) pitch frequency 1.53 Hz', '(c) bending frequency 8 Hz']
+    >>> [t.get_text() for t in fig.axes[1].get_legend().get_texts()][-2:]
+    ['PSD at B1, 1.53 Hz', 'PSD at B2, 1.53 Hz']
+    >>> plt.close(fig)
+    """
     fig, ax = paper_figure(10, 3, 1, figsize=(7.0, 8.5), sharex=True)
     lo, hi = float(data.speed_kmh[0]), float(data.speed_kmh[-1])
     for axis, (tag, mode) in zip(ax, (("a", "bounce"), ("b", "pitch"), ("c", "bending")), strict=True):
@@ -581,6 +777,14 @@ class Fig11Data:
     at_bending : ndarray, shape (n_b, n_v)
         PSD at C at each bending frequency against speed (panel b).
     track : str
+
+    Examples
+    --------
+    >>> d = fig11_data(PAPER_VEHICLE, bending_hz=[7.0, 10.0], f_hz=[8.0], speeds_kmh=[100.0, 200.0])
+    >>> d.spectrum.shape, d.at_bending.shape
+    ((2, 3, 1), (2, 2))
+    >>> round(d.vehicles[1].bending_stiffness / d.vehicles[0].bending_stiffness, 4)  # EI ~ f_c² (eq. 9): (10/7)²
+    2.0408
     """
 
     bending_hz: NDArray[np.float64]
@@ -593,7 +797,22 @@ class Fig11Data:
     track: str
 
     def columns(self) -> dict[str, NDArray[np.float64]]:
-        """Panel (b) in long format: ``bending_hz, speed_kmh, psd_C_at_fc_m2s4_per_rads``."""
+        """Panel (b) in long format: ``bending_hz, speed_kmh, psd_C_at_fc_m2s4_per_rads``.
+
+        Returns
+        -------
+        dict of str to ndarray
+            Each of length ``n_b * n_v``, bending frequency by bending frequency.
+
+        Examples
+        --------
+        >>> d = fig11_data(PAPER_VEHICLE, bending_hz=[7.0, 10.0], f_hz=[8.0], speeds_kmh=[100.0, 200.0])
+        >>> cols = d.columns()
+        >>> cols["bending_hz"].tolist(), cols["speed_kmh"].tolist()
+        ([7.0, 7.0, 10.0, 10.0], [100.0, 200.0, 100.0, 200.0])
+        >>> bool(np.all(cols["psd_C_at_fc_m2s4_per_rads"] == d.at_bending.ravel()))
+        True
+        """
         n_v = self.speed_kmh.size
         return {
             "bending_hz": np.repeat(self.bending_hz, n_v),
@@ -648,7 +867,28 @@ def fig11_data(
 
 
 def plot_fig11(data: Fig11Data):
-    """Fig. 11: (a) the spectrum at C near the bending peak; (b) the PSD at C at the bending frequency vs speed."""
+    """Fig. 11: (a) the spectrum at C near the bending peak; (b) the PSD at C at the bending frequency vs speed.
+
+    Parameters
+    ----------
+    data : Fig11Data
+        From :func:`fig11_data`.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+
+    Examples
+    --------
+    >>> d = fig11_data(PAPER_VEHICLE, bending_hz=[7.0, 10.0], f_hz=np.linspace(4.0, 12.0, 9),
+    ...                speeds_kmh=[100.0, 150.0, 200.0])
+    >>> fig = plot_fig11(d)
+    >>> [len(ax.get_lines()) for ax in fig.axes]  # one line per bending frequency in each panel
+    [2, 2]
+    >>> [t.get_text() for t in fig.axes[0].get_legend().get_texts()]
+    ['$f_c$ = 7 Hz', '$f_c$ = 10 Hz']
+    >>> plt.close(fig)
+    """
     fig, ax = paper_figure(11, 2, 1, figsize=(7.0, 6.5))
     shades = plt.cm.plasma(np.linspace(0.0, 0.8, data.bending_hz.size))
     for fb, spec, at, col in zip(data.bending_hz, data.spectrum, data.at_bending, shades, strict=True):
@@ -751,6 +991,14 @@ class Fig12Data:
     transfer : PointTransfer
         The transfer on the comfort grid.
     track : str
+
+    Examples
+    --------
+    >>> d = fig12_data(PAPER_VEHICLE, speeds_kmh=[100.0, 250.0])
+    >>> d.n_mv.shape, d.paper_250
+    ((3, 2), {'C': 1.91, 'B1': 1.82, 'B2': 1.86})
+    >>> print(fig12_data(PAPER_VEHICLE, speeds_kmh=[250.0], track="high").paper_250)  # printed for "low" only
+    None
     """
 
     speed_kmh: NDArray[np.float64]
@@ -760,7 +1008,21 @@ class Fig12Data:
     track: str
 
     def columns(self) -> dict[str, NDArray[np.float64]]:
-        """``speed_kmh, N_MV_C, N_MV_B1, N_MV_B2``."""
+        """The curves of the figure: ``speed_kmh, N_MV_C, N_MV_B1, N_MV_B2``.
+
+        Returns
+        -------
+        dict of str to ndarray
+            Each of length ``n_v``.
+
+        Examples
+        --------
+        >>> cols = fig12_data(PAPER_VEHICLE, speeds_kmh=[100.0, 250.0]).columns()
+        >>> list(cols)
+        ['speed_kmh', 'N_MV_C', 'N_MV_B1', 'N_MV_B2']
+        >>> [round(float(x), 2) for x in cols["N_MV_C"]]  # comfort worsens with speed
+        [0.68, 1.92]
+        """
         return {"speed_kmh": self.speed_kmh, **{f"N_MV_{p}": self.n_mv[k] for k, p in enumerate(POINTS)}}
 
 
@@ -797,7 +1059,24 @@ def fig12_data(vehicle: Vehicle, *, track: str = "low", speeds_kmh: Sequence[flo
 
 
 def plot_fig12(data: Fig12Data):
-    """Fig. 12: N_MVZ at C, B1, B2 against speed (the paper's values at 250 km/h as circles, Table 1 only)."""
+    """Fig. 12: N_MVZ at C, B1, B2 against speed (the paper's values at 250 km/h as circles, Table 1 only).
+
+    Parameters
+    ----------
+    data : Fig12Data
+        From :func:`fig12_data`.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+
+    Examples
+    --------
+    >>> fig = plot_fig12(fig12_data(PAPER_VEHICLE, speeds_kmh=[100.0, 150.0, 250.0]))
+    >>> [t.get_text() for t in fig.axes[0].get_legend().get_texts()]
+    ['point C', 'point B1', 'point B2', 'paper, 250 km/h']
+    >>> plt.close(fig)
+    """
     fig, ax = paper_figure(12, figsize=(7.0, 3.8))
     for k, point in enumerate(POINTS):
         ax.plot(data.speed_kmh, data.n_mv[k], color=POINT_COLORS[point], label=f"point {point}")
@@ -924,6 +1203,14 @@ class Fig13Data:
     lines_kmh : dict
         Equation (30, 31) -> filtering velocities at each bending frequency, shape (n_b, n), ``n <= 8``.
     track : str
+
+    Examples
+    --------
+    >>> d = fig13_data(PAPER_VEHICLE, bending_hz=[7.0, 10.0], speeds_kmh=[150.0, 250.0], cut_speeds_kmh=[250.0])
+    >>> d.n_mv.shape  # (bending frequency, point C/B1/B2, speed)
+    (2, 3, 2)
+    >>> d.lines_kmh[31].shape, d.lines_kmh[31][:, 0].round(1).tolist()  # eq. (31), n = 1: 2 a_c f_c
+    ((2, 8), [478.8, 684.0])
     """
 
     bending_hz: NDArray[np.float64]
@@ -934,16 +1221,76 @@ class Fig13Data:
     track: str
 
     def cut(self, speed_kmh: float) -> NDArray[np.float64]:
-        """N_MVZ at C, B1, B2 against the bending frequency at the sampled speed nearest ``speed_kmh``, (n_b, 3)."""
+        """N_MVZ at C, B1, B2 against the bending frequency at the sampled speed nearest ``speed_kmh``.
+
+        Parameters
+        ----------
+        speed_kmh : float
+            Speed [km/h]; the nearest one of ``self.speed_kmh`` is used.
+
+        Returns
+        -------
+        ndarray, shape (n_b, 3)
+            Axes (bending frequency, point C/B1/B2).
+
+        Examples
+        --------
+        >>> d = fig13_data(PAPER_VEHICLE, bending_hz=[7.0, 10.0], speeds_kmh=[150.0, 250.0])
+        >>> c = d.cut(240.0)  # the nearest sampled speed is 250 km/h
+        >>> c.shape, c[:, 0].round(3).tolist()  # at C the stiffer carbody rides better
+        ((2, 3), [2.187, 0.994])
+        """
         return self.n_mv[:, :, int(np.argmin(np.abs(self.speed_kmh - speed_kmh)))]
 
     def minima(self, point: str, *, min_prominence: float = 0.001):
-        """For each bending frequency, the local minima (:class:`~railride.analysis.Minima`) of N_MVZ at ``point``."""
+        """For each bending frequency, the local minima of N_MVZ against speed at ``point``.
+
+        Parameters
+        ----------
+        point : {"C", "B1", "B2"}
+        min_prominence : float
+            Smallest depth of a minimum, in units of N_MVZ (:func:`railride.analysis.local_minima`).
+
+        Returns
+        -------
+        list of Minima
+            One :class:`~railride.analysis.Minima` per bending frequency, in the order of ``bending_hz``.
+
+        Raises
+        ------
+        ValueError
+            If ``point`` is not one of those listed (from :meth:`tuple.index`), or from
+            :func:`~railride.analysis.local_minima` (e.g. fewer than three speeds).
+
+        Examples
+        --------
+        >>> d = fig13_data(PAPER_VEHICLE, bending_hz=[7.0, 8.0], speeds_kmh=np.arange(100.0, 251.0, 10.0))
+        >>> [m.x.round(0).tolist() for m in d.minima("C")]  # at C both minima move up with f_c ...
+        [[121.0, 172.0], [135.0, 189.0]]
+        >>> [m.x.round(0).tolist() for m in d.minima("B2")]  # ... at B2 the one near 120 km/h stays
+        [[120.0], [120.0]]
+        """
         k = POINTS.index(point)
         return [local_minima(self.speed_kmh, c, min_prominence=min_prominence, log=False) for c in self.n_mv[:, k]]
 
     def columns(self) -> dict[str, NDArray[np.float64]]:
-        """The cuts of the figure in long format: ``speed_kmh, bending_hz, N_MV_C, N_MV_B1, N_MV_B2``."""
+        """The cuts of the figure in long format: ``speed_kmh, bending_hz, N_MV_C, N_MV_B1, N_MV_B2``.
+
+        Returns
+        -------
+        dict of str to ndarray
+            Each of length ``len(cut_speeds_kmh) * n_b``, cut by cut.
+
+        Examples
+        --------
+        >>> d = fig13_data(PAPER_VEHICLE, bending_hz=[7.0, 10.0], speeds_kmh=[150.0, 250.0],
+        ...                cut_speeds_kmh=[150.0, 250.0])
+        >>> cols = d.columns()
+        >>> cols["speed_kmh"].tolist(), cols["bending_hz"].tolist()
+        ([150.0, 150.0, 250.0, 250.0], [7.0, 10.0, 7.0, 10.0])
+        >>> bool(np.all(cols["N_MV_C"][2:] == d.cut(250.0)[:, 0]))
+        True
+        """
         cuts = [self.cut(s) for s in self.cut_speeds_kmh]
         return {
             "speed_kmh": np.repeat(np.asarray(self.cut_speeds_kmh, dtype=float), self.bending_hz.size),
@@ -1001,7 +1348,28 @@ def fig13_data(
 
 
 def plot_fig13(data: Fig13Data):
-    """Fig. 13: N_MVZ at C, B1, B2 (three rows) against the bending frequency, one line per speed."""
+    """Fig. 13: N_MVZ at C, B1, B2 (three rows) against the bending frequency, one line per speed.
+
+    Parameters
+    ----------
+    data : Fig13Data
+        From :func:`fig13_data`.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+
+    Examples
+    --------
+    >>> d = fig13_data(PAPER_VEHICLE, bending_hz=[7.0, 8.0, 10.0], speeds_kmh=[150.0, 250.0],
+    ...                cut_speeds_kmh=[150.0, 250.0])
+    >>> fig = plot_fig13(d)
+    >>> [len(ax.get_lines()) for ax in fig.axes]  # one line per cut speed in each panel
+    [2, 2, 2]
+    >>> [t.get_text() for t in fig.axes[0].get_legend().get_texts()]
+    ['150 km/h', '250 km/h']
+    >>> plt.close(fig)
+    """
     fig, ax = paper_figure(13, 3, 1, figsize=(7.0, 7.5), sharex=True, sharey=True)
     shades = plt.cm.viridis(np.linspace(0.0, 0.85, len(data.cut_speeds_kmh)))
     for j, speed in enumerate(data.cut_speeds_kmh):
@@ -1018,7 +1386,31 @@ def plot_fig13(data: Fig13Data):
 
 def plot_nmv_minima(data: Fig13Data):
     """The book's map of minima: every local minimum of N_MVZ against speed, per bending frequency and point,
-    over the filtering velocities of eqs. (30)–(31) at the bending frequency."""
+    over the filtering velocities of eqs. (30)–(31) at the bending frequency.
+
+    Marker size grows with the depth of the minimum; the three points are drawn
+    slightly apart in bending frequency so that coinciding minima stay visible.
+
+    Parameters
+    ----------
+    data : Fig13Data
+        From :func:`fig13_data`, with at least three speeds.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+
+    Examples
+    --------
+    >>> d = fig13_data(PAPER_VEHICLE, bending_hz=[7.0, 8.0], speeds_kmh=np.arange(100.0, 251.0, 10.0))
+    >>> fig = plot_nmv_minima(d)
+    >>> ax = fig.axes[0]
+    >>> len(ax.collections), ax.get_xlabel()  # one scatter per bending frequency and point
+    (6, 'speed (km/h)')
+    >>> [t.get_text() for t in ax.get_legend().get_texts()]
+    ['eq. (30)', 'eq. (31)', 'minimum at C', 'minimum at B1', 'minimum at B2']
+    >>> plt.close(fig)
+    """
     fig, ax = plt.subplots(layout="constrained", figsize=(7.0, 4.6))
     for equation, ls in ((30, "--"), (31, ":")):
         for n, line in enumerate(data.lines_kmh[equation].T):
