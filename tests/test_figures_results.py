@@ -70,6 +70,16 @@ def test_fig09_band_share_is_one_for_a_band_holding_the_maximum_and_at_picks_the
         d.band_share(250.0, 30.0, 40.0)
 
 
+def test_fig09_lookups_off_the_sampled_grid_are_refused_not_rounded():
+    d = fr.fig09_data(V, speeds_kmh=[200.0, 250.0])
+    with pytest.raises(ValueError, match="speed_kmh = 300.0 km/h is not within half a step"):
+        d.at(300.0, 8.0)
+    with pytest.raises(ValueError, match="f_hz = 50.0 Hz"):
+        d.at(250.0, 50.0)
+    with pytest.raises(ValueError, match="point must be one of"):
+        fr.fig10_data(V, speeds_kmh=[200.0]).curve("D", "pitch")
+
+
 def test_plot_fig09_stacks_the_three_points_in_rows_with_labelled_axes():
     fig = fr.plot_fig09(fr.fig09_data(V, speeds_kmh=[100.0], f_hz=np.linspace(0.5, 10, 50)))
     axes = fig.axes

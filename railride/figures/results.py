@@ -114,6 +114,26 @@ def _resonances(vehicle: Vehicle, freq: Mapping[str, float] | None) -> dict[str,
 # --------------------------------------------------------------------------- Fig. 9
 
 
+
+def _node(grid: NDArray[np.float64], value: float, name: str, unit: str) -> int:
+    """Index of the sample of ``grid`` nearest ``value``, refused (``ValueError``) beyond half a grid step from it."""
+    j = int(np.argmin(np.abs(grid - value)))
+    steps = np.diff(grid)[max(j - 1, 0) : j + 1] if grid.size > 1 else np.array([0.0])
+    tol = 0.5 * float(np.max(np.abs(steps))) + 1e-9 * max(abs(float(grid[j])), 1.0)
+    if not abs(grid[j] - value) <= tol:
+        raise ValueError(
+            f"{name} = {value!r} {unit} is not within half a step of the sampled grid "
+            f"({grid[0]:g}–{grid[-1]:g} {unit}, {grid.size} values); the nearest sample is {grid[j]:g} {unit}"
+        )
+    return j
+
+
+def _choice(options: Sequence[str], value: str, name: str) -> int:
+    """Index of ``value`` among ``options``, or ``ValueError`` naming the argument and the accepted values."""
+    if value not in options:
+        raise ValueError(f"{name} must be one of {', '.join(map(repr, options))}; got {value!r}")
+    return list(options).index(value)
+
 @dataclass(frozen=True)
 class Fig09Data:
     """Acceleration PSD at C, B1, B2 for a few speeds (Fig. 9).
@@ -149,14 +169,19 @@ class Fig09Data:
         Parameters
         ----------
         speed_kmh : float
-            Speed [km/h]; the nearest one of ``self.speed_kmh`` is used.
+            Speed [km/h]; the nearest sample of ``self.speed_kmh`` is used (within half a step).
         f_hz : float
-            Frequency [Hz]; the nearest one of ``self.f_hz`` is used.
+            Frequency [Hz]; the nearest sample of ``self.f_hz`` is used (within half a step).
 
         Returns
         -------
         ndarray, shape (3,)
             PSD [(m/s²)²/(rad/s)] at C, B1, B2.
+
+        Raises
+        ------
+        ValueError
+            If the speed or the frequency lies more than half a grid step from every sample.
 
         Examples
         --------
@@ -164,11 +189,9 @@ class Fig09Data:
         >>> p = d.at(200.0, 1.53)  # pitch at 200 km/h: its node is at the centre C
         >>> p.shape, bool(p[1] > 100 * p[0])
         ((3,), True)
-        >>> bool(np.all(d.at(190.0, 1.5) == p))  # the nearest samples
-        True
         """
-        j = int(np.argmin(np.abs(self.speed_kmh - speed_kmh)))
-        return self.psd[j, :, int(np.argmin(np.abs(self.f_hz - f_hz)))]
+        j = _node(self.speed_kmh, speed_kmh, "speed_kmh", "km/h")
+        return self.psd[j, :, _node(self.f_hz, f_hz, "f_hz", "Hz")]
 
     def band_share(self, speed_kmh: float, lo_hz: float, hi_hz: float) -> NDArray[np.float64]:
         """Highest PSD within ``[lo_hz, hi_hz]`` over the highest PSD overall, at C, B1, B2.
@@ -176,7 +199,7 @@ class Fig09Data:
         Parameters
         ----------
         speed_kmh : float
-            Speed [km/h]; the nearest one of ``self.speed_kmh`` is used.
+            Speed [km/h]; the nearest sample of ``self.speed_kmh`` is used (within half a step).
         lo_hz, hi_hz : float
             The band [Hz], both ends included.
 
@@ -188,7 +211,8 @@ class Fig09Data:
         Raises
         ------
         ValueError
-            If no frequency of ``self.f_hz`` lies in the band.
+            If the speed lies more than half a grid step from every sample, or no frequency of
+            ``self.f_hz`` lies in the band.
 
         Examples
         --------
@@ -198,7 +222,7 @@ class Fig09Data:
         >>> d.band_share(250.0, 0.0, 25.0).tolist()  # a band holding the whole grid
         [1.0, 1.0, 1.0]
         """
-        p = self.psd[int(np.argmin(np.abs(self.speed_kmh - speed_kmh)))]
+        p = self.psd[_node(self.speed_kmh, speed_kmh, "speed_kmh", "km/h")]
         band = (self.f_hz >= lo_hz) & (self.f_hz <= hi_hz)
         if not band.any():
             raise ValueError(f"no frequency of the grid lies in {lo_hz}-{hi_hz} Hz")
@@ -568,7 +592,7 @@ class Fig10Data:
         Raises
         ------
         ValueError
-            If ``point`` or ``mode`` is not one of those listed (from :meth:`tuple.index`).
+            If ``point`` or ``mode`` is not one of those listed.
 
         Examples
         --------
@@ -577,7 +601,7 @@ class Fig10Data:
         >>> at_c.shape, bool(at_b1[0] > 100 * at_c[0])  # pitch hardly moves the centre C
         ((1,), True)
         """
-        return self.psd[:, POINTS.index(point), _MODES.index(mode)]
+        return self.psd[:, _choice(POINTS, point, "point"), _choice(_MODES, mode, "mode")]
 
     def label(self, point: str, mode: str) -> str:
         """``"C, 1.17 Hz"``: the point and the frequency of a curve.
@@ -594,7 +618,7 @@ class Fig10Data:
 
         Raises
         ------
-        KeyError
+        ValueError
             If ``mode`` is not a key of ``resonances_hz``.
 
         Examples
@@ -603,6 +627,7 @@ class Fig10Data:
         >>> d.label("B1", "pitch"), d.label("C", "bending")
         ('B1, 1.53 Hz', 'C, 8 Hz')
         """
+        _choice(tuple(self.resonances_hz), mode, "mode")
         return f"{point}, {self.resonances_hz[mode]:.3g} Hz"
 
     def columns(self) -> dict[str, NDArray[np.float64]]:
@@ -1226,21 +1251,26 @@ class Fig13Data:
         Parameters
         ----------
         speed_kmh : float
-            Speed [km/h]; the nearest one of ``self.speed_kmh`` is used.
+            Speed [km/h]; the nearest sample of ``self.speed_kmh`` is used (within half a step).
 
         Returns
         -------
         ndarray, shape (n_b, 3)
             Axes (bending frequency, point C/B1/B2).
 
+        Raises
+        ------
+        ValueError
+            If the speed lies more than half a grid step from every sample.
+
         Examples
         --------
         >>> d = fig13_data(PAPER_VEHICLE, bending_hz=[7.0, 10.0], speeds_kmh=[150.0, 250.0])
-        >>> c = d.cut(240.0)  # the nearest sampled speed is 250 km/h
+        >>> c = d.cut(250.0)
         >>> c.shape, c[:, 0].round(3).tolist()  # at C the stiffer carbody rides better
         ((2, 3), [2.187, 0.994])
         """
-        return self.n_mv[:, :, int(np.argmin(np.abs(self.speed_kmh - speed_kmh)))]
+        return self.n_mv[:, :, _node(self.speed_kmh, speed_kmh, "speed_kmh", "km/h")]
 
     def minima(self, point: str, *, min_prominence: float = 0.001):
         """For each bending frequency, the local minima of N_MVZ against speed at ``point``.
@@ -1270,7 +1300,7 @@ class Fig13Data:
         >>> [m.x.round(0).tolist() for m in d.minima("B2")]  # ... at B2 the one near 120 km/h stays
         [[120.0], [120.0]]
         """
-        k = POINTS.index(point)
+        k = _choice(POINTS, point, "point")
         return [local_minima(self.speed_kmh, c, min_prominence=min_prominence, log=False) for c in self.n_mv[:, k]]
 
     def columns(self) -> dict[str, NDArray[np.float64]]:
