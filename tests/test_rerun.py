@@ -30,8 +30,9 @@ def _glued(nb) -> dict[str, str]:
     for cell in nb.cells:
         for o in cell.get("outputs", []):
             name = o.get("metadata", {}).get("scrapbook", {}).get("name")
-            if name:
-                out[name] = o.get("data", {}).get("text/plain", "")
+            if name:  # myst-nb stores the value under a papermill.record MIME type ending in text/plain
+                data = o.get("data", {})
+                out[name] = next((v for k, v in data.items() if k.endswith("text/plain")), "")
     return out
 
 
