@@ -21,7 +21,7 @@ import pytest
 ROOT = Path(__file__).resolve().parents[1]
 CHAPTERS = sorted((ROOT / "book").glob("*.ipynb"))
 VEHICLES = sorted((ROOT / "tests" / "data" / "vehicles").glob("*.toml"))
-NOT_APPLICABLE = "paper's values do not apply"
+NOT_APPLICABLE = ("paper's values do not apply", "Not applicable to this vehicle")
 
 
 def _glued(nb) -> dict[str, str]:
@@ -91,7 +91,9 @@ def test_chapter_runs_to_the_end_on_another_vehicle_and_says_the_paper_does_not_
     assert "Traceback" not in text
     uses_paper_values = "compare_with_paper" in chapter.read_text() or "scorecard_columns" in chapter.read_text()
     if uses_paper_values:
-        assert NOT_APPLICABLE in text, f"{chapter.name} compares with the paper but never says it does not apply"
+        assert any(phrase in text for phrase in NOT_APPLICABLE), (
+            f"{chapter.name} compares with the paper but never says that the paper's values do not apply"
+        )
     assert "Table 1 with" in text or "vehicle other than the paper" in text, "the chapter does not name its vehicle"
 
 
