@@ -28,6 +28,7 @@ repository:
   branch: main
 
 html:
+  favicon: book/_static/favicon.svg
   use_repository_button: true
   use_issues_button: true
   use_download_button: true
@@ -37,14 +38,41 @@ html:
     <p>Code: MIT licence. Text and figures: <a href="https://creativecommons.org/licenses/by/4.0/">CC BY 4.0</a>.</p>
 
 latex:
+  # sphinx-jupyterbook-latex forces numfig on for every builder (HTML too): Sphinx then prefixes each caption with
+  # its own "Fig. N", beside the paper's number the caption starts with. The book is built as HTML only.
+  use_jupyterbook_latex: false
   latex_documents:
     targetname: railride.tex
 
 sphinx:
   local_extensions:
     repository_buttons: tools
+  recursive_update: true  # sphinx.config below is merged into jupyter-book's settings (dicts key by key)
   config:
+    # The whole list (it replaces jupyter-book's): its defaults less sphinx_thebe (live code through Binder, a service
+    # on another host that the book does not use; it also put its settings script twice on every page: a JavaScript
+    # error), plus the bibliography, MathJax served from the book and the local extension.
+    extensions:
+      - sphinx_togglebutton
+      - sphinx_copybutton
+      - myst_nb
+      - jupyter_book
+      - sphinx_external_toc
+      - sphinx.ext.intersphinx
+      - sphinx_design
+      - sphinx_book_theme
+      - sphinx_comments  # off (html.comments), kept because jupyter-book always passes its settings
+      - sphinxcontrib.bibtex
+      - sphinx-mathjax-offline  # MathJax 3 (PyPI) copied into _static/mathjax: the math renders offline
+      - repository_buttons  # tools/repository_buttons.py (local_extensions above puts tools/ on the path)
+    mathjax_path: mathjax/tex-chtml.js
+    html_static_path: [book/_static]
+    html_css_files: [railride.css]  # glued tables and printed output at the column width
+    html_context:
+      default_mode: auto  # the theme follows the reader's system (left empty: a console error on a first visit)
     nb_execution_raise_on_error: true
     nb_execution_show_tb: true
+    # One numbering: the captions carry the paper's own numbers ("**Fig. 9.** ..."); Sphinx adds none.
+    # Link to a figure with {ref}`text <name>` ({numref} needs numfig and fails the strict build).
     numfig: false
     html_show_copyright: false
