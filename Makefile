@@ -1,6 +1,7 @@
 # railride: every task sets up its own pinned environment in .venv first.
 #   make book   build the HTML book into _build/html (open _build/html/index.html)
-#   make test   lint, library tests, notebook checks (nbval) and the strict book build
+#   make test   lint, library tests, notebook checks (nbval), the strict book build and its check in a browser
+#   make lab    open the chapters (book/) in JupyterLab, from the pinned environment
 #   make notebooks   re-execute the notebooks in place after changing the library
 #   make bench  speed benchmark of the comfort-index sweep
 
@@ -9,7 +10,12 @@ VENV   ?= .venv
 BIN     = $(VENV)/bin
 STAMP   = $(VENV)/.installed
 
-.PHONY: book test lint unit nbval bookcheck notebooks bench clean
+.PHONY: book test lint unit nbval bookcheck browser chromium lab notebooks bench clean
+
+# The book's chapters run in kernels with a fresh IPython profile of the build's own (tools/ipython_kernel_config.py).
+JUPYTER_BOOK = mkdir -p _build/ipython/profile_default && \
+	cp tools/ipython_kernel_config.py _build/ipython/profile_default/ && \
+	IPYTHONDIR=$(CURDIR)/_build/ipython $(BIN)/jupyter-book build --all . -W -n --keep-going
 
 $(STAMP): requirements.txt pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -18,23 +24,37 @@ $(STAMP): requirements.txt pyproject.toml
 	touch $(STAMP)
 
 book: $(STAMP)
-	$(BIN)/jupyter-book build --all . -W -n --keep-going
+	$(JUPYTER_BOOK)
 	@echo "The book is at _build/html/index.html"
 
-test: lint unit nbval bookcheck
+test: lint unit nbval bookcheck browser
 
 lint: $(STAMP)
 	$(BIN)/ruff check railride tests benchmarks tools book
 
 unit: $(STAMP)
-	$(BIN)/python -m pytest tests
+	$(BIN)/python -m pytest tests --ignore=tests/test_browser.py
 
 nbval: $(STAMP)
 	$(BIN)/python -m pytest --nbval book --nbval-sanitize-with book/sanitize.cfg -p no:cacheprovider
 
 bookcheck: $(STAMP)
 	rm -rf _build
-	$(BIN)/jupyter-book build --all . -W -n --keep-going
+	$(JUPYTER_BOOK)
+
+# Opens every page of the built book in headless Chromium (tests/test_browser.py); screenshots in _build/screenshots.
+browser: $(STAMP) chromium
+	$(BIN)/python -m pytest tests/test_browser.py -p no:cacheprovider
+
+# Debian's Chromium for the browser test, where it can be installed (root and apt-get); elsewhere the test skips.
+chromium:
+	@command -v chromium >/dev/null 2>&1 || { [ "$$(id -u)" = 0 ] && command -v apt-get >/dev/null 2>&1 && \
+	  apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium >/dev/null; } || \
+	  echo "Chromium is not installed and could not be (that needs root and apt-get): the browser test will skip"
+
+# JupyterLab on the chapters; jupytext (pinned) opens book/CHAPTER.md as a notebook and keeps the .ipynb in step.
+lab: $(STAMP)
+	$(BIN)/jupyter lab book $$([ "$$(id -u)" = 0 ] && echo --allow-root)
 
 notebooks: $(STAMP)
 	$(BIN)/python tools/run_notebooks.py

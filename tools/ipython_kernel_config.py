@@ -1,0 +1,15 @@
+"""IPython configuration of the kernels that execute the book's chapters during `make book` / `make bookcheck`.
+
+The Makefile copies this file into a fresh IPython directory under _build (IPYTHONDIR, set for the build only):
+
+- jupyter-book runs each chapter through myst-nb -> jupyter-cache -> nbclient, which starts its kernel manager with no
+  configuration, so jupyter_client's ``KernelManager.transport_encryption`` (CurveZMQ keys for the kernel) cannot be
+  switched on from the book's configuration. ipykernel then logged "Kernel is running over TCP without encryption"
+  once per chapter. The build's kernels, which listen on loopback only for the length of one chapter, log errors only.
+  Errors and everything a cell prints or warns still reach the build log and the pages.
+- A fresh profile also keeps a user's own ~/.ipython (startup scripts, magics) out of the book's outputs.
+"""
+
+c = get_config()  # noqa: F821 (IPython defines get_config when it loads a configuration file)
+c.IPKernelApp.log_level = "ERROR"
+c.HistoryManager.enabled = False  # no history database in _build
