@@ -23,6 +23,7 @@ import json
 import os
 import re
 import shutil
+import signal
 import subprocess
 import tempfile
 import threading
@@ -166,6 +167,7 @@ class Page:
 
     def reset(self):
         self.inflight: dict[str, str] = {}
+        self.ignored: set[str] = set()
         self.failed: list[str] = []
         self.external: list[str] = []
         self.errors: list[str] = []
@@ -211,13 +213,17 @@ class Page:
                 self.external.append(url)
                 self._post("Fetch.failRequest", {"requestId": p["requestId"], "errorReason": "BlockedByClient"})
         elif method == "Network.requestWillBeSent":
-            self.inflight[p["requestId"]] = p["request"]["url"]
+            if urlsplit(p["request"]["url"]).path == "/favicon.ico":  # Chromium's own guess where a page names no
+                self.ignored.add(p["requestId"])  # icon (the root's redirect page): not asked for by the book
+            else:
+                self.inflight[p["requestId"]] = p["request"]["url"]
         elif method == "Network.responseReceived":
-            if p["response"]["status"] >= 400:
+            if p["response"]["status"] >= 400 and p["requestId"] not in self.ignored:
                 self.failed.append(f"{p['response']['status']} {p['response']['url']}")
         elif method in ("Network.loadingFinished", "Network.loadingFailed"):
             url = self.inflight.pop(p["requestId"], "?")
-            if method == "Network.loadingFailed" and url not in self.external:  # (blocked: reported as external)
+            if method == "Network.loadingFailed" and url not in self.external and p["requestId"] not in self.ignored:
+                # (blocked requests are reported as external)
                 self.failed.append(f"{p.get('errorText')} {url}")
         elif method == "Runtime.exceptionThrown":
             d = p["exceptionDetails"]
@@ -306,11 +312,13 @@ def chromium_executable() -> str:
 def browser():
     """A headless Chromium with a fresh profile; yields the DevTools websocket of the whole browser."""
     executable = chromium_executable()
-    with tempfile.TemporaryDirectory(prefix="railride-chromium-") as profile:
+    # (Chromium's helper processes may still write to the profile for a moment after it exits)
+    with tempfile.TemporaryDirectory(prefix="railride-chromium-", ignore_cleanup_errors=True) as profile:
         proc = subprocess.Popen(
             [executable, *CHROMIUM_FLAGS, f"--user-data-dir={profile}", "about:blank"],
             stdout=subprocess.DEVNULL,
             stderr=subprocess.DEVNULL,
+            start_new_session=True,  # its own process group: ended with all its helper processes below
         )
         try:
             active = Path(profile) / "DevToolsActivePort"
@@ -324,12 +332,14 @@ def browser():
             yield ws
             ws.close()
         finally:
-            proc.terminate()
+            proc.terminate()  # Chromium ends its helper processes itself
             try:
                 proc.wait(timeout=10)
             except subprocess.TimeoutExpired:
                 proc.kill()
                 proc.wait()
+            with contextlib.suppress(ProcessLookupError):  # any helper that outlived it
+                os.killpg(proc.pid, signal.SIGKILL)
 
 
 def _new_page(ws, origin) -> Page:
