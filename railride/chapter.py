@@ -31,6 +31,7 @@ __all__ = [
     "describe_vehicle",
     "glue_values",
     "compare_with_paper",
+    "html_table",
 ]
 
 
@@ -308,3 +309,37 @@ def compare_with_paper(vehicle: Vehicle, *entry_ids: str) -> Any:
         },
         index=pd.Index([by_id[i].quantity for i in entry_ids], name="quantity"),
     )
+
+
+def html_table(columns: Mapping[str, Any]) -> Any:
+    """A table without an index column, as HTML for the book (glue it and show it with ``{glue:figure}``).
+
+    Parameters
+    ----------
+    columns : mapping of str to sequence, or pandas.DataFrame
+        Equal-length columns, shown in order with their names as headers; a
+        DataFrame's index is dropped.
+
+    Returns
+    -------
+    IPython.display.HTML
+        Deterministic HTML (no random ids), every cell in full.
+
+    Raises
+    ------
+    ValueError
+        If the columns are empty.
+
+    Examples
+    --------
+    >>> t = html_table({"point": ["C", "B1"], "N_MV": ["1.92", "1.86"]})
+    >>> "<th>point</th>" in t.data and "<td>B1</td>" in t.data
+    True
+    """
+    import pandas as pd
+    from IPython.display import HTML
+
+    frame = columns if isinstance(columns, pd.DataFrame) else pd.DataFrame(dict(columns))
+    if frame.shape[1] == 0:
+        raise ValueError("a table needs at least one column")
+    return HTML(frame.to_html(index=False, escape=True, border=0, classes="dataframe railride-table"))
