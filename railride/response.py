@@ -309,14 +309,15 @@ def point_transfer(vehicle: Vehicle, f_hz: ArrayLike) -> PointTransfer:
 def _solve(vehicle: Vehicle, f: NDArray[np.float64], resonances: tuple[tuple[str, float, float], ...]) -> PointTransfer:
     s = system_matrices(vehicle)
     w = 2 * np.pi * f[:, None, None]
-    d = 1 / np.sqrt(np.diag(s.M))  # mass normalisation: every entry in 1/s^2
-    dyn = d[:, None] * (s.K - w**2 * s.M + 1j * w * s.C) * d  # (n_f, 7, 7)
+    dyn = s.K - w**2 * s.M + 1j * w * s.C  # (n_f, 7, 7)
+    d = 1 / np.sqrt(np.diag(s.M))  # mass normalisation: every entry in 1/s^2, so the condition number means something
+    scaled = d[:, None] * dyn * d
     with np.errstate(all="ignore"):
         try:
-            inv = np.linalg.inv(dyn)
+            inv = np.linalg.inv(scaled)
         except np.linalg.LinAlgError:
-            inv = np.full_like(dyn, np.inf)
-        kappa = np.linalg.norm(dyn, axis=(1, 2)) * np.linalg.norm(inv, axis=(1, 2))
+            inv = np.full_like(scaled, np.inf)
+        kappa = np.linalg.norm(scaled, axis=(1, 2)) * np.linalg.norm(inv, axis=(1, 2))
     bad = ~np.isfinite(kappa) | (kappa > _checks.MAX_CONDITION_NUMBER)
     if np.any(bad):
         i = int(np.argmax(np.where(np.isfinite(kappa), kappa, np.inf)))
@@ -328,7 +329,7 @@ def _solve(vehicle: Vehicle, f: NDArray[np.float64], resonances: tuple[tuple[str
             f"{_checks.MAX_CONDITION_NUMBER:.0e}): the solve would lose the digits the response needs; {why}"
         )
     rhs = s.R + 1j * w * s.P  # (n_f, 7, 4)
-    q = d[:, None] * (inv @ (d[:, None] * rhs))  # (n_f, 7, 4)
+    q = np.linalg.solve(dyn, rhs)  # (n_f, 7, 4)
     h = np.einsum("kd,fdj->kjf", point_output_vectors(vehicle), q)
     _checks.finite_result("the transfer", h, "this vehicle and grid")
     return PointTransfer(f_hz=f, h=h, a_c=vehicle.a_c, a_b=vehicle.a_b, resonances=resonances)
@@ -547,7 +548,6 @@ def _integrate(
     gain = np.ones_like(f) if gain2 is None else gain2
     weights = np.stack([band_weights(f, lo, hi) for lo, hi in bands]) * gain
     coarse = np.stack([_every_other_node_weights(f, lo, hi) for lo, hi in bands]) * gain
-    pair = np.stack([weights, coarse])  # (2, 3, n_f): the grid and every other node, in one pass
     flat = speeds.reshape(-1)
     chunk = max(1, _CHUNK // f.size)
     out = np.empty((flat.size, 3))
@@ -556,10 +556,9 @@ def _integrate(
     for start in range(0, flat.size, chunk):
         part = flat[start : start + chunk]
         g = temporal_psd(omega, part * _checks.KMH, a)
-        h = transfer.frf(part)  # (chunk, 3, n_f)
-        psd = (h.real**2 + h.imag**2) * (g * omega**4)[:, None, :]
-        both = np.einsum("skf,wkf->wsk", psd, pair) / np.pi
-        out[start : start + chunk], half[start : start + chunk] = both[0], both[1]
+        psd = g[:, None, :] * omega**4 * np.abs(transfer.frf(part)) ** 2  # (chunk, 3, n_f), as eqs. (22)-(23)
+        out[start : start + chunk] = np.einsum("skf,kf->sk", psd, weights) / np.pi
+        half[start : start + chunk] = np.einsum("skf,kf->sk", psd, coarse) / np.pi
     with np.errstate(all="ignore"):
         change = np.where(out > 0, np.abs(np.sqrt(half / out) - 1), 0.0)
     return out, change
