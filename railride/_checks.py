@@ -17,6 +17,7 @@ physical ranges of the vehicle parameters are :data:`railride.vehicle.PARAMETER_
 from __future__ import annotations
 
 import numbers
+from collections.abc import Callable
 from typing import Any
 
 import numpy as np
@@ -232,15 +233,17 @@ def vehicle(name: str, value: object, hint: str = "") -> Any:
     return value
 
 
-def finite_result(what: str, values: ArrayLike, cause: str) -> None:
+def finite_result(what: str, values: ArrayLike, cause: str | Callable[[], str]) -> None:
     """``ValueError`` if any entry of the result ``values`` is NaN or infinite: a result is never non-finite.
 
-    ``what`` names the result, ``cause`` says which inputs produced it (so the message can name them).
+    ``what`` names the result, ``cause`` says which inputs produced it (so the message can name them); a
+    callable is only called to build the message.
     """
     arr = np.asarray(values)
     if arr.dtype == object:
         arr = arr.astype(complex)
     if not np.all(np.isfinite(arr)):
         bad = arr[~np.isfinite(arr)].flat[0]
-        raise ValueError(short(f"{what} is not finite ({bad}) for {cause}: the inputs are outside what the "
+        text = cause() if callable(cause) else cause
+        raise ValueError(short(f"{what} is not finite ({bad}) for {text}: the inputs are outside what the "
                                "model can compute", MESSAGE_LIMIT))

@@ -301,8 +301,8 @@ def _index_on_grid(
     speeds = _checks.speed_kmh(speed_kmh)
     f = transfer.f_hz
     out, _ = _integrate(transfer, speeds, track_coefficient(track), [bands[k] for k in POINTS],
-                        weighting_gain(f, "ab", weighting) ** 2)
-    _checks.finite_result("the comfort index", out, f"speed_kmh = {_checks.show(speed_kmh)}")
+                        weighting_gain(f, "ab", weighting) ** 2, every_other=False)
+    _checks.finite_result("the comfort index", out, lambda: f"speed_kmh = {_checks.show(speed_kmh)}")
     return _result(speeds, track, out.reshape(speeds.shape + (3,)))
 
 

@@ -240,7 +240,7 @@ def wheelset_phases(
     except ValueError:
         raise ValueError(f"f_hz of shape {f.shape} and speed_kmh of shape {speed.shape} do not broadcast") from None
     phases = (omega / v)[..., None] * d
-    _checks.finite_result("the wheelset phases", phases, f"speed_kmh = {_checks.show(speed_kmh)}")
+    _checks.finite_result("the wheelset phases", phases, lambda: f"speed_kmh = {_checks.show(speed_kmh)}")
     return phases
 
 

@@ -386,7 +386,7 @@ def acceleration_psd(transfer: PointTransfer, speed_kmh: ArrayLike, track: str =
     omega = transfer.omega
     g = temporal_psd(omega, speed_ms(speed_kmh), a)  # (..., n_f)
     psd = g[..., None, :] * omega**4 * np.abs(transfer.frf(speed_kmh)) ** 2
-    _checks.finite_result("the acceleration PSD", psd, f"speed_kmh = {_checks.show(speed_kmh)}")
+    _checks.finite_result("the acceleration PSD", psd, lambda: f"speed_kmh = {_checks.show(speed_kmh)}")
     return psd
 
 
@@ -541,13 +541,16 @@ def _integrate(
     a: float,
     bands: list[tuple[float, float]],
     gain2: NDArray[np.float64] | None,
+    every_other: bool = True,
 ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """``(1/pi) ∫ G_k |W|² d omega`` per point on the grid and the relative change of its square root on every
-    other node, both of shape ``(n_speeds, 3)`` (speeds flattened, evaluated in chunks of bounded memory)."""
+    other node (zero unless ``every_other``), both of shape ``(n_speeds, 3)`` (speeds flattened, evaluated in
+    chunks of bounded memory)."""
     f = transfer.f_hz
     gain = np.ones_like(f) if gain2 is None else gain2
     weights = np.stack([band_weights(f, lo, hi) for lo, hi in bands]) * gain
-    coarse = np.stack([_every_other_node_weights(f, lo, hi) for lo, hi in bands]) * gain
+    if every_other:
+        coarse = np.stack([_every_other_node_weights(f, lo, hi) for lo, hi in bands]) * gain
     flat = speeds.reshape(-1)
     chunk = max(1, _CHUNK // f.size)
     out = np.empty((flat.size, 3))
@@ -558,7 +561,10 @@ def _integrate(
         g = temporal_psd(omega, part * _checks.KMH, a)
         psd = g[:, None, :] * omega**4 * np.abs(transfer.frf(part)) ** 2  # (chunk, 3, n_f), as eqs. (22)-(23)
         out[start : start + chunk] = np.einsum("skf,kf->sk", psd, weights) / np.pi
-        half[start : start + chunk] = np.einsum("skf,kf->sk", psd, coarse) / np.pi
+        if every_other:
+            half[start : start + chunk] = np.einsum("skf,kf->sk", psd, coarse) / np.pi
+    if not every_other:
+        return out, np.zeros_like(out)
     with np.errstate(all="ignore"):
         change = np.where(out > 0, np.abs(np.sqrt(half / out) - 1), 0.0)
     return out, change
@@ -594,8 +600,8 @@ def band_integrals(
     speeds = checked_speed_kmh(speed_kmh)
     a = track_coefficient(track)
     check_resolved(transfer, speeds, bands, remedy)
-    out, change = _integrate(transfer, speeds, a, bands, gain2)
-    _checks.finite_result(what, out, f"speed_kmh = {_checks.show(speed_kmh)}")
+    out, change = _integrate(transfer, speeds, a, bands, gain2, every_other=transfer.resonances is None)
+    _checks.finite_result(what, out, lambda: f"speed_kmh = {_checks.show(speed_kmh)}")
     if transfer.resonances is None:  # built by hand: no modes to check the grid against
         _posteriori(change, what, remedy)
     return out.reshape(speeds.shape + (3,))
@@ -664,8 +670,8 @@ def resolved_transfer(
 
     def solved(grid: NDArray[np.float64]) -> tuple[PointTransfer, NDArray[np.float64]]:
         transfer = _solve(vehicle, grid, resonances)
-        out, _ = _integrate(transfer, speeds, a, bands, None if gain is None else gain(grid))
-        _checks.finite_result(what, out, f"speed_kmh = {_checks.show(speed_kmh)}")
+        out, _ = _integrate(transfer, speeds, a, bands, None if gain is None else gain(grid), every_other=False)
+        _checks.finite_result(what, out, lambda: f"speed_kmh = {_checks.show(speed_kmh)}")
         return transfer, out
 
     transfer, out = solved(f)
