@@ -54,10 +54,10 @@ resonance is so sharp that N_MVZ is dominated by an idealisation (measured carbo
 1–3 %, suspension modes are damped 5–40 %); at zero it is unbounded. Such a mode is refused as undamped."""
 
 STEPS_PER_HALF_POWER_WIDTH = 4
-"""Grid steps required across the half-power width ``2 zeta f_n`` of every resonance that is integrated.
-With 4, halving the grid changes N_MVZ by less than 0.1 % for every accepted vehicle (tested with random
-vehicles in tests/test_properties.py); the trapezoid error of a sampled resonance peak falls like
-``exp(-2 pi zeta f_n / df)``."""
+"""Grid steps required across the half-power width ``2 zeta f_n`` of every resonance that is integrated
+(the trapezoid error of a sampled resonance peak on a uniform grid falls like ``exp(-2 pi zeta f_n / df)``).
+A rule checked before integrating; the accuracy itself is then verified by halving the grid
+(:data:`railride.response.HALVING_TOLERANCE`)."""
 
 STEPS_PER_DELAY_PERIOD = 4
 """Grid steps required per period ``V / (2 (a_c + a_b))`` [Hz] of the ripple that the wheelset delays put
