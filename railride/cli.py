@@ -1,4 +1,4 @@
-"""Command line: ``python -m railride {comfort,modes,filtering} …``.
+"""Command line: ``python -m railride {comfort,modes,filtering,reproduce} …``.
 
 A user mistake (bad number, unknown track, bad vehicle file: any ``ValueError``
 or ``TypeError`` of the library) prints one line, ``railride: error: …``, and
@@ -158,9 +158,22 @@ def _cmd_filtering(args: argparse.Namespace) -> str:
     return "\n".join(lines)
 
 
+def _cmd_reproduce(args: argparse.Namespace) -> str:
+    """Every reproduced figure and table of the paper into ``--out`` (see :mod:`railride.reproduce`)."""
+    import matplotlib
+
+    matplotlib.use("Agg")  # files only: no window, whatever the machine has
+    from railride.reproduce import reproduce_all
+
+    written = reproduce_all(args.out, _vehicle(args.vehicle))
+    if args.json:
+        return json.dumps({"out": args.out, "files": sorted(p.name for p in written)}, indent=2)
+    return f"wrote {len(written)} files to {args.out}: figures fig01-fig13 (PNG, PDF, CSV), table01, table02, scorecard"
+
+
 def _parser() -> _Parser:
     parser = _Parser(prog="railride", description="Ride comfort and geometric filtering of a railway vehicle.")
-    sub = parser.add_subparsers(dest="command", required=True, metavar="{comfort,modes,filtering}")
+    sub = parser.add_subparsers(dest="command", required=True, metavar="{comfort,modes,filtering,reproduce}")
     common = _Parser(add_help=False)
     common.add_argument("--vehicle", metavar="FILE", help="JSON or TOML file of parameter overrides (SI units)")
     common.add_argument("--json", action="store_true", help="print JSON")
@@ -182,6 +195,10 @@ def _parser() -> _Parser:
     p.add_argument("--frequency", type=float, required=True, metavar="HZ", help="excitation frequency in Hz")
     p.add_argument("--nmax", type=int, default=15, metavar="N", help="largest n (default 15)")
     p.set_defaults(run=_cmd_filtering)
+
+    p = sub.add_parser("reproduce", parents=[common], help="write every reproduced figure and table of the paper")
+    p.add_argument("--out", required=True, metavar="DIR", help="output folder (created if missing)")
+    p.set_defaults(run=_cmd_reproduce)
     return parser
 
 
@@ -191,7 +208,7 @@ def _write(text: str) -> None:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    """Run the command line ``railride {comfort,modes,filtering}`` and print its result.
+    """Run the command line ``railride {comfort,modes,filtering,reproduce}`` and print its result.
 
     Parameters
     ----------

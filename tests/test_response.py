@@ -51,11 +51,15 @@ def test_frequency_response_matches_time_integration(f_hz, speed_kmh):
     np.testing.assert_allclose(got, acceleration, rtol=2e-4, atol=2e-4 * np.abs(acceleration).max())
 
 
-def test_factored_delays_equal_the_plain_sum_over_wheelsets():
+def test_factored_delays_equal_the_plain_sum_over_wheelsets_with_the_kinematic_phases():
+    # PointTransfer.frf factors the four delays into exp(i w a_c/V) and exp(i w a_b/V) for speed; the plain sum uses
+    # the one definition of the phases, railride.geometric.wheelset_phases (eq. 1)
+    from railride.geometric import wheelset_phases
+
     tr = rr.point_transfer(V, np.linspace(0.5, 20.0, 300))
     speeds = np.array([20.0, 97.0, 250.0])
-    phase = np.exp(1j * tr.omega[None, None, :] * tr.wheelset_offsets[None, :, None] / (speeds[:, None, None] / 3.6))
-    plain = np.einsum("kjf,vjf->vkf", tr.h, phase)
+    phase = np.exp(1j * wheelset_phases(V, tr.f_hz[None, :], speeds[:, None]))  # (speed, f, wheelset)
+    plain = np.einsum("kjf,vfj->vkf", tr.h, phase)
     np.testing.assert_allclose(tr.frf(speeds), plain, rtol=1e-12, atol=1e-15)
 
 
