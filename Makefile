@@ -3,7 +3,7 @@
 #   make test   lint, library tests, notebook checks (nbval), the strict book build and its check in a browser
 #   make lab    open the chapters (book/) in JupyterLab, from the pinned environment
 #   make notebooks   re-execute the notebooks in place after changing the library
-#   make bench  speed benchmark of the comfort-index sweep
+#   make bench  speed benchmarks: the comfort-index sweep and the EN 12299 time-domain method
 
 PYTHON ?= python3
 VENV   ?= .venv
@@ -12,10 +12,11 @@ STAMP   = $(VENV)/.installed
 
 .PHONY: book test lint unit nbval bookcheck browser chromium lab notebooks bench clean
 
-# The book's chapters run in kernels with a fresh IPython profile of the build's own (tools/ipython_kernel_config.py).
-JUPYTER_BOOK = mkdir -p _build/ipython/profile_default && \
-	cp tools/ipython_kernel_config.py _build/ipython/profile_default/ && \
-	IPYTHONDIR=$(CURDIR)/_build/ipython $(BIN)/jupyter-book build --all . -W -n --keep-going
+# Every kernel a target starts (the book build, nbval, papermill, make notebooks) uses a fresh IPython profile of the
+# project's own (tools/ipython_kernel_config.py): no user startup files, and no kernel warning a reader must ignore.
+PROFILE = $(VENV)/ipython/profile_default/ipython_kernel_config.py
+KERNELS = IPYTHONDIR=$(CURDIR)/$(VENV)/ipython
+JUPYTER_BOOK = $(KERNELS) $(BIN)/jupyter-book build --all . -W -n --keep-going
 
 $(STAMP): requirements.txt pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -23,7 +24,11 @@ $(STAMP): requirements.txt pyproject.toml
 	$(BIN)/python -m pip install --quiet --disable-pip-version-check --no-deps --no-build-isolation -e .
 	touch $(STAMP)
 
-book: $(STAMP)
+$(PROFILE): tools/ipython_kernel_config.py $(STAMP)
+	mkdir -p $(dir $(PROFILE))
+	cp tools/ipython_kernel_config.py $(PROFILE)
+
+book: $(STAMP) $(PROFILE)
 	$(JUPYTER_BOOK)
 	@echo "The book is at _build/html/index.html"
 
@@ -32,18 +37,18 @@ test: lint unit nbval bookcheck browser
 lint: $(STAMP)
 	$(BIN)/ruff check railride tests benchmarks tools book
 
-unit: $(STAMP)
-	$(BIN)/python -m pytest tests --ignore=tests/test_browser.py
+unit: $(STAMP) $(PROFILE)
+	$(KERNELS) $(BIN)/python -m pytest tests --ignore=tests/test_browser.py
 
-nbval: $(STAMP)
-	$(BIN)/python -m pytest --nbval book --nbval-sanitize-with book/sanitize.cfg -p no:cacheprovider
+nbval: $(STAMP) $(PROFILE)
+	$(KERNELS) $(BIN)/python -m pytest --nbval book --nbval-sanitize-with book/sanitize.cfg -p no:cacheprovider
 
-bookcheck: $(STAMP)
+bookcheck: $(STAMP) $(PROFILE)
 	rm -rf _build
 	$(JUPYTER_BOOK)
 
 # Opens every page of the built book in headless Chromium (tests/test_browser.py); screenshots in _build/screenshots.
-browser: $(STAMP) chromium
+browser: $(STAMP) $(PROFILE) chromium
 	$(BIN)/python -m pytest tests/test_browser.py -p no:cacheprovider
 
 # Debian's Chromium for the browser test, where it can be installed (root and apt-get); elsewhere the test skips.
@@ -53,14 +58,15 @@ chromium:
 	  echo "Chromium is not installed and could not be (that needs root and apt-get): the browser test will skip"
 
 # JupyterLab on the chapters; jupytext (pinned) opens book/CHAPTER.md as a notebook and keeps the .ipynb in step.
-lab: $(STAMP)
-	$(BIN)/jupyter lab book $$([ "$$(id -u)" = 0 ] && echo --allow-root)
+lab: $(STAMP) $(PROFILE)
+	$(KERNELS) $(BIN)/jupyter lab book $$([ "$$(id -u)" = 0 ] && echo --allow-root)
 
-notebooks: $(STAMP)
-	$(BIN)/python tools/run_notebooks.py
+notebooks: $(STAMP) $(PROFILE)
+	$(KERNELS) $(BIN)/python tools/run_notebooks.py
 
 bench: $(STAMP)
 	$(BIN)/python benchmarks/bench_sweep.py
+	$(BIN)/python benchmarks/bench_standard.py
 
 clean:
 	rm -rf _build $(VENV) *.egg-info

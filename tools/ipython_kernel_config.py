@@ -1,6 +1,6 @@
-"""IPython configuration of the kernels that execute the book's chapters during `make book` / `make bookcheck`.
+"""IPython configuration of the kernels the project starts (book build, nbval, papermill tests, make notebooks).
 
-The Makefile copies this file into a fresh IPython directory under _build (IPYTHONDIR, set for the build only):
+The Makefile copies this file into a fresh IPython directory under .venv (IPYTHONDIR, set for those targets only):
 
 - jupyter-book runs each chapter through myst-nb -> jupyter-cache -> nbclient, which starts its kernel manager with no
   configuration, so jupyter_client's ``KernelManager.transport_encryption`` (CurveZMQ keys for the kernel) cannot be
@@ -12,4 +12,4 @@ The Makefile copies this file into a fresh IPython directory under _build (IPYTH
 
 c = get_config()  # noqa: F821 (IPython defines get_config when it loads a configuration file)
 c.IPKernelApp.log_level = "ERROR"
-c.HistoryManager.enabled = False  # no history database in _build
+c.HistoryManager.enabled = False  # no history database
