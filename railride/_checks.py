@@ -18,7 +18,6 @@ from __future__ import annotations
 
 import numbers
 from collections.abc import Callable
-from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -221,16 +220,6 @@ def band(name: str, lo_hz: object, hi_hz: object) -> tuple[float, float]:
     if lo >= hi:
         raise ValueError(f"{name} band must have lower edge < upper edge, got ({lo!r}, {hi!r}) Hz")
     return lo, hi
-
-
-def vehicle(name: str, value: object, hint: str = "") -> Any:
-    """``value`` if it is a :class:`~railride.vehicle.Vehicle`, else ``TypeError`` naming ``name``."""
-    from railride.vehicle import Vehicle  # late: vehicle.py itself uses these checks
-
-    if not isinstance(value, Vehicle):
-        extra = f"; {hint}" if hint else " (railride.PAPER_VEHICLE, or one made with Vehicle(...) or .replace(...))"
-        raise TypeError(f"{name} must be a Vehicle, got {_kind(value)} {show(value, 40)}{extra}")
-    return value
 
 
 def finite_result(what: str, values: ArrayLike, cause: str | Callable[[], str]) -> None:

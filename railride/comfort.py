@@ -29,7 +29,7 @@ from railride.response import (
     resolving_grid,
 )
 from railride.track import track_coefficient
-from railride.vehicle import Vehicle
+from railride.vehicle import Vehicle, checked_vehicle
 from railride.weighting import EN12299_WB, WeightingConstants, weighting_gain
 
 __all__ = [
@@ -134,7 +134,7 @@ def comfort_grid(
         if speed_kmh is not None:
             raise TypeError("comfort_grid: speed_kmh needs the vehicle (its wheelbases set the delay ripple)")
         return resolving_grid(edges, step)
-    vehicle = _checks.vehicle("vehicle", vehicle)
+    vehicle = checked_vehicle("vehicle", vehicle)
     if speed_kmh is None:
         resonances = _resonances(vehicle)
         check_damped(resonances)

@@ -32,7 +32,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from railride import _checks
 from railride._checks import KMH, positive_array
-from railride.vehicle import Vehicle
+from railride.vehicle import Vehicle, checked_vehicle
 
 __all__ = [
     "FILTERED_MOTIONS",
@@ -129,7 +129,7 @@ def filtering_velocities(vehicle: Vehicle, f_hz: float, n_max: int = 15) -> tupl
     30 carbody [160.1  53.4  32. ]
     31 carbody [80. 40.]
     """
-    vehicle = _checks.vehicle("vehicle", vehicle)
+    vehicle = checked_vehicle("vehicle", vehicle)
     f = _checks.frequency_scalar("f_hz", f_hz)
     n_max = _checks.whole_number("n_max", n_max, _checks.N_MAX_RANGE)
     out = []

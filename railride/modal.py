@@ -11,7 +11,7 @@ from scipy.optimize import linear_sum_assignment
 
 from railride import _checks
 from railride.model import system_matrices
-from railride.vehicle import Vehicle
+from railride.vehicle import Vehicle, checked_vehicle
 
 __all__ = ["Mode", "modes", "natural_frequencies"]
 
@@ -123,7 +123,7 @@ def modes(vehicle: Vehicle) -> tuple[Mode, ...]:
     carbody pitch             1.532 Hz  zeta = 0.114
     bogie bounce, anti-phase  6.690 Hz  zeta = 0.334
     """
-    vehicle = _checks.vehicle("vehicle", vehicle, "pass railride.PAPER_VEHICLE or a Vehicle, not a name")
+    vehicle = checked_vehicle("vehicle", vehicle, "pass railride.PAPER_VEHICLE or a Vehicle, not a name")
     s = system_matrices(vehicle)
     n = 7
     minv = np.linalg.inv(s.M)

@@ -41,7 +41,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from railride import _checks
 from railride.beam import bending_frequency, modal_mass, mode_shape, mode_slope
-from railride.vehicle import Vehicle
+from railride.vehicle import Vehicle, checked_vehicle
 
 __all__ = ["DOF_NAMES", "SystemMatrices", "system_matrices", "output_vectors", "point_output_vectors"]
 
@@ -119,7 +119,7 @@ def system_matrices(vehicle: Vehicle) -> SystemMatrices:
     >>> s.M[0, 0] == rr.PAPER_VEHICLE.carbody_mass
     np.True_
     """
-    v = _checks.vehicle("vehicle", vehicle)
+    v = checked_vehicle("vehicle", vehicle)
     m_mc, k_mc, c_mc = _bending_constants(v)
     l_pos = v.support_positions
     x_at = mode_shape(v, l_pos)
@@ -190,7 +190,7 @@ def output_vectors(vehicle: Vehicle, x_m: ArrayLike) -> NDArray[np.float64]:
     >>> rows.shape, rows[:, :2].tolist()
     ((2, 7), [[1.0, -13.0], [1.0, 0.0]])
     """
-    vehicle = _checks.vehicle("vehicle", vehicle)
+    vehicle = checked_vehicle("vehicle", vehicle)
     x = _checks.real_array("x_m", x_m, "m", allow_empty=True)
     length = vehicle.carbody_length
     bad = ~np.isfinite(x) | (x < 0.0) | (x > length)

@@ -25,7 +25,7 @@ from railride._checks import band, frequency_grid, speed_ms
 from railride._checks import speed_kmh as checked_speed_kmh
 from railride.model import point_output_vectors, system_matrices
 from railride.track import temporal_psd, track_coefficient
-from railride.vehicle import Vehicle, wheelset_offsets
+from railride.vehicle import Vehicle, checked_vehicle, wheelset_offsets
 
 __all__ = [
     "POINTS",
@@ -301,7 +301,7 @@ def point_transfer(vehicle: Vehicle, f_hz: ArrayLike) -> PointTransfer:
     >>> t.f_hz[0], t.f_hz[-1], t.h.shape
     (np.float64(0.5), np.float64(20.0), (3, 4, 489))
     """
-    vehicle = _checks.vehicle("vehicle", vehicle)
+    vehicle = checked_vehicle("vehicle", vehicle)
     f = frequency_grid("f_hz", f_hz)
     return _solve(vehicle, f, _resonances(vehicle))
 
@@ -659,7 +659,7 @@ def resolved_transfer(
         For an undamped mode, an ill-conditioned solve, or a response that
         :data:`MAX_REFINEMENTS` halvings do not resolve.
     """
-    vehicle = _checks.vehicle("vehicle", vehicle)
+    vehicle = checked_vehicle("vehicle", vehicle)
     speeds = checked_speed_kmh(speed_kmh)
     resonances = _resonances(vehicle)
     check_damped(resonances)

@@ -66,6 +66,7 @@ from railride._checks import MESSAGE_LIMIT, short, show
 from railride.beam import bending_frequency, bending_stiffness_for
 
 __all__ = [
+    "checked_vehicle",
     "BENDING_FREQUENCY_RANGE_HZ",
     "MAX_FILE_BYTES",
     "PAPER_VEHICLE",
@@ -623,3 +624,40 @@ def vehicle_from_file(path: str | Path, base: Vehicle = PAPER_VEHICLE) -> Vehicl
         return base.replace(**overrides)
     except (ValueError, TypeError) as exc:
         raise ValueError(short(f"vehicle file {where}: {exc}", MESSAGE_LIMIT)) from None
+
+
+def checked_vehicle(name: str, value: object, hint: str = "") -> Vehicle:
+    """``value`` if it is a :class:`Vehicle`, else ``TypeError`` naming the argument ``name``.
+
+    Parameters
+    ----------
+    name : str
+        The argument's name, for the message.
+    value : object
+        What the caller passed.
+    hint : str
+        What to pass instead (default: how to make a vehicle).
+
+    Returns
+    -------
+    Vehicle
+        ``value`` itself.
+
+    Raises
+    ------
+    TypeError
+        If ``value`` is not a :class:`Vehicle`.
+
+    Examples
+    --------
+    >>> checked_vehicle("vehicle", PAPER_VEHICLE) is PAPER_VEHICLE
+    True
+    >>> checked_vehicle("vehicle", "paper")
+    Traceback (most recent call last):
+    ...
+    TypeError: vehicle must be a Vehicle, got str 'paper' (railride.PAPER_VEHICLE, ...)
+    """
+    if not isinstance(value, Vehicle):
+        extra = f"; {hint}" if hint else " (railride.PAPER_VEHICLE, or one made with Vehicle(...) or .replace(...))"
+        raise TypeError(f"{name} must be a Vehicle, got {type(value).__name__} {show(value, 40)}{extra}")
+    return value
