@@ -55,6 +55,7 @@ import railride as rr
 from railride._checks import positive_scalar, speed_ms
 from railride.model import point_output_vectors, system_matrices
 from railride.track import temporal_psd, track_coefficient
+from railride.weighting import _quad
 
 __all__ = [
     "WINDOW_S",
@@ -135,11 +136,10 @@ def _analog_wab_zpk(c: rr.WeightingConstants) -> tuple[NDArray, NDArray, float]:
     """Zeros, poles and gain of ``W_ab = W_a W_b`` (eqs. 20–21, EN 12299 numbering), in rad/s."""
 
     def roots(f_hz: float, q: float) -> NDArray[np.complex128]:
-        w = 2 * np.pi * f_hz
-        return np.roots([1.0, w / q, w**2])
+        return np.roots(_quad(f_hz, q))  # the second-order factors of railride.weighting
 
     zeros = np.concatenate([[0.0, 0.0, -2 * np.pi * c.f3], roots(c.f5, c.q3)])
-    poles = np.concatenate([roots(c.f1, c.q1), roots(c.f2, c.q1), roots(c.f4, c.q2), roots(c.f6, c.q4)])
+    poles = np.concatenate([roots(c.f1, c.q1), roots(c.f2, c.lowpass_q), roots(c.f4, c.q2), roots(c.f6, c.q4)])
     gain = (2 * np.pi * c.f2) ** 2 * 2 * np.pi * c.k * c.f4**2 * c.f6**2 / (c.f3 * c.f5**2)
     return zeros, poles, gain
 

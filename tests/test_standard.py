@@ -63,6 +63,21 @@ def test_digital_weighting_follows_the_analog_gain_within_half_a_percent():
     assert w.max_gain_error == pytest.approx(err.max(), abs=2e-4)  # the stated maximum is the measured one
 
 
+def test_digital_weighting_of_other_constants_follows_their_analog_filter_through_the_bilinear_map():
+    # the literal eq. (20) reading changes only the 100 Hz low-pass; both designs share the prewarped bilinear
+    # map f_d -> f_a, so the ratio of their digital gains is the ratio of the analog gains at f_a, exactly
+    from railride.weighting import PAPER_LITERAL_WB
+
+    fp = 12.0  # the default prewarping frequency
+    std, lit = st.digital_weighting(FS), st.digital_weighting(FS, weighting=PAPER_LITERAL_WB)
+    f_d = np.array([20.0, 60.0, 90.0])
+    f_a = fp / np.tan(np.pi * fp / FS) * np.tan(np.pi * f_d / FS)
+    _, h_std = signal.sosfreqz(std.sos, worN=f_d, fs=FS)
+    _, h_lit = signal.sosfreqz(lit.sos, worN=f_d, fs=FS)
+    analog = rr.weighting_gain(f_a, "ab", PAPER_LITERAL_WB) / rr.weighting_gain(f_a, "ab")
+    np.testing.assert_allclose(np.abs(h_lit) / np.abs(h_std), analog, rtol=1e-9)
+
+
 def test_too_low_a_sample_rate_is_refused_by_the_weighting_check():
     with pytest.raises(ValueError, match="fs_hz"):
         st.digital_weighting(150.0)  # below twice the 100 Hz low-pass
