@@ -21,7 +21,7 @@ import numpy as np
 
 from railride.paper import Comparison, assert_reproduced, published_values, reproduce
 from railride.plotting import apply_house_style
-from railride.vehicle import PAPER_VEHICLE, Vehicle, vehicle_from_file
+from railride.vehicle import PAPER_VEHICLE, Vehicle, checked_vehicle, vehicle_from_file
 
 __all__ = [
     "setup",
@@ -115,8 +115,7 @@ def is_paper_vehicle(vehicle: Vehicle) -> bool:
     >>> is_paper_vehicle(PAPER_VEHICLE), is_paper_vehicle(PAPER_VEHICLE.replace(carbody_mass=40e3))
     (True, False)
     """
-    if not isinstance(vehicle, Vehicle):
-        raise TypeError(f"vehicle must be a Vehicle, got {type(vehicle).__name__}")
+    checked_vehicle("vehicle", vehicle)
     return vehicle == PAPER_VEHICLE
 
 
@@ -142,8 +141,7 @@ def vehicle_changes(vehicle: Vehicle) -> dict[str, tuple[float, float]]:
     >>> vehicle_changes(PAPER_VEHICLE.replace(carbody_mass=40e3))
     {'carbody_mass': (40000.0, 34000.0)}
     """
-    if not isinstance(vehicle, Vehicle):
-        raise TypeError(f"vehicle must be a Vehicle, got {type(vehicle).__name__}")
+    checked_vehicle("vehicle", vehicle)
     ours, paper = vehicle.as_dict(), PAPER_VEHICLE.as_dict()
     return {k: (ours[k], paper[k]) for k in ours if ours[k] != paper[k]}
 

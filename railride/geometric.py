@@ -40,6 +40,7 @@ __all__ = [
     "PLANE_MOTIONS",
     "FilterFamily",
     "filtering_check",
+    "filtering_family",
     "filtering_velocities",
     "plane_inputs",
     "wheelset_phases",
@@ -144,6 +145,40 @@ def filtering_velocities(vehicle: Vehicle, f_hz: float, n_max: int = 15) -> tupl
         _checks.finite_result(f"the filtering velocities of eq. ({eq})", v, f"f_hz = {f!r} Hz")
         out.append(FilterFamily(eq, wheelbase, motions, f, n, v / KMH))
     return tuple(out)
+
+
+def filtering_family(vehicle: Vehicle, f_hz: float, equation: int, n_max: int = 15) -> FilterFamily:
+    """The one family of :func:`filtering_velocities` that belongs to ``equation`` (28, 29, 30 or 31).
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+    f_hz : float
+        Excitation frequency [Hz].
+    equation : {28, 29, 30, 31}
+        The equation of the paper.
+    n_max : int
+        Largest ``n``.
+
+    Returns
+    -------
+    FilterFamily
+
+    Raises
+    ------
+    ValueError
+        For an equation other than 28–31, or as :func:`filtering_velocities`.
+
+    Examples
+    --------
+    >>> from railride import PAPER_VEHICLE
+    >>> round(float(filtering_family(PAPER_VEHICLE, 8.0, 30).speed_kmh[1]), 1)  # 4 a_c f / 3
+    364.8
+    """
+    by_equation = {fam.equation: fam for fam in filtering_velocities(vehicle, f_hz, n_max)}
+    if equation not in by_equation:
+        raise ValueError(f"equation must be one of {sorted(by_equation)}, got {_checks.show(equation)}")
+    return by_equation[equation]
 
 
 PLANE_MOTIONS: dict[str, tuple[int, int, int, int]] = {
@@ -329,8 +364,7 @@ def filtering_check(vehicle: Vehicle, f_hz: float, n_max: int = 15) -> dict[str,
     >>> [round(float(cols[f"eq. ({eq})"][i]), 3) for eq in (28, 29, 30, 31)]
     [1.0, 0.0, 0.996, 0.0]
     """
-    if not isinstance(vehicle, Vehicle):
-        raise TypeError(f"vehicle must be a Vehicle, got {type(vehicle).__name__}")
+    checked_vehicle("vehicle", vehicle)
     columns: dict[str, Sequence] = {"motion": list(PLANE_MOTIONS)}
     for fam in filtering_velocities(vehicle, f_hz, n_max):
         z = plane_inputs(vehicle, fam.f_hz, fam.speed_kmh)

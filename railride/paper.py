@@ -20,9 +20,9 @@ import numpy as np
 
 from railride.beam import bending_frequency, bending_stiffness_for
 from railride.comfort import comfort_index
-from railride.geometric import filtering_velocities
+from railride.geometric import filtering_family
 from railride.modal import natural_frequencies
-from railride.vehicle import PAPER_VEHICLE, Vehicle
+from railride.vehicle import PAPER_VEHICLE, Vehicle, checked_vehicle
 
 __all__ = [
     "ERRATA",
@@ -94,8 +94,7 @@ def resonance_frequencies(vehicle: Vehicle) -> dict[str, float]:
     >>> round(resonance_frequencies(PAPER_VEHICLE.with_bending_frequency(10.0))["bending"], 2)
     10.08
     """
-    if not isinstance(vehicle, Vehicle):
-        raise TypeError(f"vehicle must be a Vehicle, got {type(vehicle).__name__}")
+    checked_vehicle("vehicle", vehicle)
     if vehicle == PAPER_VEHICLE:
         return dict(FREQUENCIES_HZ)
     fn = natural_frequencies(vehicle)
@@ -200,7 +199,7 @@ def published_values() -> tuple[Published, ...]:
 
 
 def _family(vehicle: Vehicle, equation: int, f_hz: float) -> np.ndarray:
-    return next(f.speed_kmh for f in filtering_velocities(vehicle, f_hz) if f.equation == equation)
+    return filtering_family(vehicle, f_hz, equation).speed_kmh
 
 
 def _below_max(vehicle: Vehicle, equations: tuple[int, ...], f_hz: float) -> float:

@@ -15,7 +15,7 @@ import sys
 from collections.abc import Callable
 from pathlib import Path
 
-from railride.vehicle import PAPER_VEHICLE, Vehicle
+from railride.vehicle import PAPER_VEHICLE, Vehicle, checked_vehicle
 
 __all__ = ["reproduce_all"]
 
@@ -102,8 +102,7 @@ def reproduce_all(out_dir: str | Path, vehicle: Vehicle = PAPER_VEHICLE, *, prog
     """
     from tqdm import tqdm
 
-    if not isinstance(vehicle, Vehicle):
-        raise TypeError(f"vehicle must be a Vehicle, got {type(vehicle).__name__}")
+    checked_vehicle("vehicle", vehicle)
     out = Path(out_dir)
     if out.exists() and not out.is_dir():
         raise ValueError(f"output folder {out} exists and is not a folder")

@@ -15,7 +15,7 @@ from numpy.typing import NDArray
 
 from railride.comfort import comfort_index
 from railride.response import POINTS
-from railride.vehicle import Vehicle
+from railride.vehicle import Vehicle, checked_vehicle
 
 __all__ = ["ComfortSweep", "comfort_sweep", "value_for_index"]
 
@@ -105,8 +105,7 @@ def comfort_sweep(
     >>> bool(s.n_mv[0, 0] > s.n_mv[1, 0])  # more structural damping, less response at the centre
     True
     """
-    if not isinstance(vehicle, Vehicle):
-        raise TypeError(f"vehicle must be a Vehicle, got {type(vehicle).__name__}")
+    checked_vehicle("vehicle", vehicle)
     vals = np.asarray(values, dtype=float).ravel()
     if vals.size == 0:
         raise ValueError("values must hold at least one value")
@@ -169,8 +168,7 @@ def value_for_index(
     """
     from scipy.optimize import brentq
 
-    if not isinstance(vehicle, Vehicle):
-        raise TypeError(f"vehicle must be a Vehicle, got {type(vehicle).__name__}")
+    checked_vehicle("vehicle", vehicle)
     if point not in POINTS:
         raise ValueError(f"point must be one of {', '.join(POINTS)}, got {point!r}")
     target = float(n_mv)

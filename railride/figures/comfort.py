@@ -29,7 +29,7 @@ from railride.comfort import (
 from railride.figures.base import PaperFigure
 from railride.plotting import POINT_COLORS, paper_figure
 from railride.response import POINTS, acceleration_psd, band_weights, point_transfer
-from railride.vehicle import Vehicle
+from railride.vehicle import Vehicle, checked_vehicle
 from railride.weighting import (
     EN12299_WB,
     PAPER_LITERAL_WB,
@@ -66,11 +66,6 @@ PAPER_SENSITIVE_RANGE_HZ = (4.0, 16.0)
 """The range of frequencies where, in the paper's words (section 3), the body is most sensitive [Hz]."""
 
 _F_PLOT_HZ = (0.1, 400.0)  # the frequency axis of Figs. 2 and 3
-
-
-def _check_vehicle(vehicle: object) -> None:
-    if not isinstance(vehicle, Vehicle):
-        raise TypeError(f"vehicle must be a Vehicle, got {type(vehicle).__name__}")
 
 
 def _check_weighting(weighting: object) -> None:
@@ -162,7 +157,7 @@ def fig02_data(vehicle: Vehicle, *, weighting: WeightingConstants = EN12299_WB, 
     >>> round(float(d.gain_b[0]), 3)  # W_b starts at its static gain K
     0.4
     """
-    _check_vehicle(vehicle)
+    checked_vehicle("vehicle", vehicle)
     _check_weighting(weighting)
     f = _plot_grid(n_points)
     return Fig02Data(f, weighting_gain(f, "a", weighting), weighting_gain(f, "b", weighting), weighting)
@@ -300,7 +295,7 @@ def fig03_data(
     >>> round(d.peak.f_peak_hz, 1)
     8.4
     """
-    _check_vehicle(vehicle)
+    checked_vehicle("vehicle", vehicle)
     _check_weighting(weighting)
     f = _plot_grid(n_points)
     peak = gain_peak("ab", weighting, fraction=fraction, f_range_hz=_F_PLOT_HZ)
@@ -449,7 +444,7 @@ def reference_points_columns(vehicle: Vehicle) -> dict[str, list]:
     >>> cols["x from rear end (m)"]
     [13.0, 22.5, 3.5]
     """
-    _check_vehicle(vehicle)
+    checked_vehicle("vehicle", vehicle)
     half = vehicle.carbody_length / 2
     x = [half, *vehicle.support_positions]
     return {
@@ -539,7 +534,7 @@ def band_split_columns(
     >>> cols["band"]
     ['0.5–2 Hz', '2–20 Hz', '0.5–20 Hz']
     """
-    _check_vehicle(vehicle)
+    checked_vehicle("vehicle", vehicle)
     lo, hi = float(band_hz[0]), float(band_hz[1])
     split = float(split_hz)
     if not lo < split < hi:
@@ -595,7 +590,7 @@ def literal_reading_columns(
     >>> all(-0.2 < c < 0 for c in cols["change (%)"])
     True
     """
-    _check_vehicle(vehicle)
+    checked_vehicle("vehicle", vehicle)
     _check_weighting(literal)
     if np.ndim(speed_kmh) != 0:
         raise ValueError(f"speed_kmh must be a single speed, got {speed_kmh!r}")
@@ -742,7 +737,7 @@ def grid_convergence(
     >>> bool(g.max_change_pct()[0] < 0.1)
     True
     """
-    _check_vehicle(vehicle)
+    checked_vehicle("vehicle", vehicle)
     d = default_grid_spacing()
     spacings = np.array([2 * d, d, d / 2, d / 4] if spacings_hz is None else spacings_hz, dtype=float).ravel()
     if spacings.size < 2:
@@ -876,7 +871,7 @@ def weighted_psd_data(
     >>> d.psd.shape == (3, d.f_hz.size)
     True
     """
-    _check_vehicle(vehicle)
+    checked_vehicle("vehicle", vehicle)
     _check_weighting(weighting)
     if np.ndim(speed_kmh) != 0:
         raise ValueError(f"speed_kmh must be a single speed, got {speed_kmh!r}")

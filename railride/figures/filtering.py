@@ -11,6 +11,7 @@ on a speed axis (for the PSD figures of the results chapter).
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -19,10 +20,17 @@ from numpy.typing import NDArray
 
 from railride._checks import KMH
 from railride.figures.base import PaperFigure
-from railride.geometric import PLANE_MOTIONS, FilterFamily, filtering_velocities, plane_inputs, wheelset_phases
+from railride.geometric import (
+    PLANE_MOTIONS,
+    FilterFamily,
+    filtering_family,
+    filtering_velocities,
+    plane_inputs,
+    wheelset_phases,
+)
 from railride.paper import PAPER_ITEMS, published_values, resonance_frequencies
 from railride.plotting import paper_figure
-from railride.vehicle import PAPER_VEHICLE, Vehicle
+from railride.vehicle import PAPER_VEHICLE, Vehicle, checked_vehicle
 
 __all__ = [
     "FIGURES",
@@ -41,6 +49,7 @@ __all__ = [
     "plot_fig07",
     "fig08_data",
     "plot_fig08",
+    "mark_families",
     "mark_filtering",
 ]
 
@@ -54,16 +63,6 @@ _EQ_COLOR = {28: "#8e44ad", 29: "#d68910", 30: "0.25", 31: "#7f8c8d"}
 _WHEEL, _PLANE, _RAIL = "#1f5a99", "#c0392b", "0.45"
 _AMPLITUDE, _RADIUS = 0.22, 0.32  # drawing scale of Fig. 4 only [m]: the irregularity is exaggerated
 _LIFT, _WHEEL_RADIUS = 0.45, 0.42  # drawing scale of Figs. 5-6 only [m]
-
-
-def _check_vehicle(vehicle: object) -> Vehicle:
-    if not isinstance(vehicle, Vehicle):
-        raise TypeError(f"vehicle must be a Vehicle, got {type(vehicle).__name__}")
-    return vehicle
-
-
-def _family(vehicle: Vehicle, f_hz: float, equation: int, n_max: int = 15) -> FilterFamily:
-    return next(fam for fam in filtering_velocities(vehicle, f_hz, n_max) if fam.equation == equation)
 
 
 # -- Fig. 4 ---------------------------------------------------------------------------------------------------------
@@ -163,9 +162,10 @@ def fig04_data(vehicle: Vehicle, f_hz: float | None = None) -> BogiePlaneData:
     >>> round(d.wavelength_m["a"], 3), round(d.wavelength_m["b"], 3)  # 2 a_b and 4 a_b
     (2.56, 5.12)
     """
-    vehicle = _check_vehicle(vehicle)
+    vehicle = checked_vehicle("vehicle", vehicle)
     f = resonance_frequencies(vehicle)["bounce"] if f_hz is None else f_hz
-    speeds = {"a": float(_family(vehicle, f, 29).speed_kmh[0]), "b": float(_family(vehicle, f, 28).speed_kmh[0])}
+    speeds = {"a": float(filtering_family(vehicle, f, 29).speed_kmh[0]),
+              "b": float(filtering_family(vehicle, f, 28).speed_kmh[0])}
     left = {"a": "front bogie bounce", "b": "front bogie pitch"}  # the motion each panel keeps
     wheel_x = np.array(vehicle.wheelset_offsets[:2]) - vehicle.a_c
     x = np.linspace(-2 * vehicle.a_b, 2 * vehicle.a_b, 400)
@@ -286,7 +286,7 @@ class PlaneSketchData:
 
 
 def _plane_sketch_data(vehicle: Vehicle, kind: str) -> PlaneSketchData:
-    vehicle = _check_vehicle(vehicle)
+    vehicle = checked_vehicle("vehicle", vehicle)
     patterns = {sym: PLANE_MOTIONS[f"{sym} {kind}"] for sym in ("symmetrical", "antisymmetrical")}
     return PlaneSketchData(kind, np.array(vehicle.wheelset_offsets), vehicle.carbody_length, patterns)
 
@@ -475,7 +475,7 @@ class FilteringVelocityData:
 
 
 def _velocity_data(vehicle, equations, bound_ids, freq, n_max) -> FilteringVelocityData:
-    vehicle = _check_vehicle(vehicle)
+    vehicle = checked_vehicle("vehicle", vehicle)
     freq = dict(resonance_frequencies(vehicle) if freq is None else freq)
     if set(freq) != set(FREQUENCY_STYLE):
         raise ValueError(f"freq must name the frequencies {sorted(FREQUENCY_STYLE)}, got {sorted(freq)}")
@@ -676,7 +676,30 @@ def mark_filtering(
     low, high = (float(s) for s in speed_range_kmh)
     if not (np.isfinite(low) and np.isfinite(high) and 0 <= low < high):
         raise ValueError(f"speed_range_kmh must be (low, high) with 0 <= low < high, got {speed_range_kmh!r}")
-    for row, fam in enumerate(filtering_velocities(_check_vehicle(vehicle), f_hz, n_max)):
+    mark_families(ax, filtering_velocities(checked_vehicle("vehicle", vehicle), f_hz, n_max), low, high)
+
+
+def mark_families(ax, families: Sequence[FilterFamily], low: float, high: float) -> None:
+    """The drawing of :func:`mark_filtering` for families already computed (Fig. 10 reuses it).
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+    families : sequence of FilterFamily
+        One row of ticks each, in order.
+    low, high : float
+        Speeds marked [km/h], ``low < high``.
+
+    Examples
+    --------
+    >>> import matplotlib.pyplot as plt
+    >>> fig, ax = plt.subplots()
+    >>> mark_families(ax, filtering_velocities(PAPER_VEHICLE, 1.17), 20.0, 250.0)
+    >>> len([line for line in ax.lines if line.get_label() == "eq. (30)"])
+    1
+    >>> plt.close(fig)
+    """
+    for row, fam in enumerate(families):
         inside = fam.speed_kmh[(fam.speed_kmh >= low) & (fam.speed_kmh <= high)]
         ax.plot(inside, np.full(inside.size, 0.97 - 0.05 * row), "|", ms=7, mew=1.3, color=_EQ_COLOR[fam.equation],
                 transform=ax.get_xaxis_transform(), label=f"eq. ({fam.equation})")

@@ -20,10 +20,10 @@ from railride import paper
 from railride.beam import bending_stiffness_for, mode_shape
 from railride.figures.base import PaperFigure
 from railride.modal import modes
-from railride.model import output_vectors
+from railride.model import output_vectors, point_output_vectors
 from railride.plotting import POINT_COLORS, paper_figure
 from railride.track import OMEGA_C, OMEGA_R, TRACK_QUALITY, spatial_psd, track_psd
-from railride.vehicle import PAPER_VEHICLE, Vehicle
+from railride.vehicle import PAPER_VEHICLE, Vehicle, checked_vehicle
 
 __all__ = [
     "FIGURES",
@@ -41,12 +41,6 @@ __all__ = [
     "ModuliConsistency",
     "moduli_consistency",
 ]
-
-
-def _check_vehicle(vehicle: object) -> Vehicle:
-    if not isinstance(vehicle, Vehicle):
-        raise TypeError(f"vehicle must be a Vehicle, got {type(vehicle).__name__}")
-    return vehicle
 
 
 # -- Fig. 1: the model ---------------------------------------------------------------------------------------------
@@ -151,7 +145,7 @@ def fig01_data(vehicle: Vehicle, n_points: int = 201) -> Fig01Data:
     >>> d.support_positions, [round(x, 2) for x in d.wheelset_positions]
     ((22.5, 3.5), [23.78, 21.22, 4.78, 2.22])
     """
-    v = _check_vehicle(vehicle)
+    v = checked_vehicle("vehicle", vehicle)
     if int(n_points) != n_points or n_points < 3:
         raise ValueError(f"n_points must be an integer >= 3, got {n_points!r}")
     half = v.carbody_length / 2
@@ -392,7 +386,7 @@ def table1_columns(vehicle: Vehicle = PAPER_VEHICLE) -> dict[str, list[str]]:
     >>> table1_columns(PAPER_VEHICLE.replace(carbody_mass=40.8e3))["Table 1"][0]
     '34'
     """
-    v = _check_vehicle(vehicle)
+    v = checked_vehicle("vehicle", vehicle)
     ours, printed = v.as_dict(), PAPER_VEHICLE.as_dict()
     fields = list(_TABLE1)
     cols: dict[str, list[str]] = {
@@ -429,7 +423,7 @@ def modes_columns(vehicle: Vehicle) -> dict[str, list]:
     >>> cols["mode"][:2], round(cols["frequency_hz"][0], 2)
     (['carbody bounce', 'carbody pitch'], 1.17)
     """
-    found = modes(_check_vehicle(vehicle))
+    found = modes(checked_vehicle("vehicle", vehicle))
     return {
         "mode": [m.name for m in found],
         "frequency_hz": [m.frequency_hz for m in found],
@@ -523,14 +517,14 @@ def mode_shapes_data(vehicle: Vehicle, n_points: int = 261) -> ModeShapesData:
     >>> [round(float(w), 2) for w in d.point_deflection[1, 1:]]  # pitch at B1, B2
     [0.73, -0.73]
     """
-    v = _check_vehicle(vehicle)
+    v = checked_vehicle("vehicle", vehicle)
     if int(n_points) != n_points or n_points < 3:
         raise ValueError(f"n_points must be an integer >= 3, got {n_points!r}")
     n = int(n_points) | 1
     x = np.linspace(0.0, v.carbody_length, n)
     points = {"C": v.carbody_length / 2, "B1": v.support_positions[0], "B2": v.support_positions[1]}
     by_name = {m.name: m for m in modes(v)}
-    rows_x, rows_p = output_vectors(v, x), output_vectors(v, list(points.values()))
+    rows_x, rows_p = output_vectors(v, x), point_output_vectors(v)  # rows C, B1, B2: the order of ``points``
     deflection, at_points = [], []
     for name in _CARBODY_MODES:
         w = rows_x @ by_name[name].shape
@@ -777,7 +771,7 @@ def moduli_consistency(vehicle: Vehicle = PAPER_VEHICLE) -> ModuliConsistency:
     >>> round(c.ratio_eq9, 4), round(c.ei_8hz_eq9 / 1e9, 3)
     (2.0408, 3.016)
     """
-    v = _check_vehicle(vehicle)
+    v = checked_vehicle("vehicle", vehicle)
     by_id = {e.id: e.value for e in paper.published_values()}
     ei_paper = {7.0: by_id["ei_7hz"], 10.0: by_id["ei_10hz"]}
     ei_eq9 = {f: bending_stiffness_for(v, f) for f in ei_paper}

@@ -21,11 +21,12 @@ from numpy.typing import NDArray
 from railride.analysis import MinimaChain, local_minima, match_filtering_velocities, track_minima
 from railride.comfort import comfort_grid, comfort_index
 from railride.figures.base import PaperFigure
-from railride.geometric import FilterFamily, filtering_velocities
+from railride.figures.filtering import mark_families
+from railride.geometric import FilterFamily, filtering_family, filtering_velocities
 from railride.paper import PAPER_ITEMS, published_values, resonance_frequencies
 from railride.plotting import POINT_COLORS, paper_figure
 from railride.response import POINTS, PointTransfer, acceleration_psd, point_transfer
-from railride.vehicle import PAPER_VEHICLE, Vehicle
+from railride.vehicle import PAPER_VEHICLE, Vehicle, checked_vehicle
 
 __all__ = [
     "FIGURES",
@@ -82,12 +83,6 @@ N_MAX = 30
 """Largest ``n`` of the predicted filtering velocities: each of eqs. (28)–(31) at 8 Hz reaches below 20 km/h."""
 
 _MODES = ("bounce", "pitch", "bending")
-
-
-def _check_vehicle(vehicle: object) -> Vehicle:
-    if not isinstance(vehicle, Vehicle):
-        raise TypeError(f"vehicle must be a Vehicle, got {type(vehicle).__name__}")
-    return vehicle
 
 
 def _speeds(name: str, speeds_kmh: object) -> NDArray[np.float64]:
@@ -288,7 +283,7 @@ def fig09_data(
     >>> d.psd.shape, d.resonances_hz["bending"]
     ((1, 3, 2), 8.0)
     """
-    v = _check_vehicle(vehicle)
+    v = checked_vehicle("vehicle", vehicle)
     f = F_FIG9_HZ if f_hz is None else np.asarray(f_hz, dtype=float)
     s = _speeds("speeds_kmh", speeds_kmh)
     psd = acceleration_psd(point_transfer(v, f), s, track)
@@ -444,7 +439,7 @@ def dominant_peaks(
     >>> str(scan.band[0, 0])  # the centre of the carbody: bounce
     'bounce'
     """
-    v = _check_vehicle(vehicle)
+    v = checked_vehicle("vehicle", vehicle)
     f = F_FIG9_HZ if f_hz is None else np.asarray(f_hz, dtype=float)
     s = _speeds("speeds_kmh", speeds_kmh)
     bands = resonance_bands(_resonances(v, freq))
@@ -496,9 +491,9 @@ def n_max_below(vehicle: Vehicle, f_hz: float, speed_kmh: float, *, at_least: in
     """
     from railride.geometric import N_MAX_LIMIT
 
-    v = _check_vehicle(vehicle)
+    v = checked_vehicle("vehicle", vehicle)
     s = float(_speeds("speed_kmh", speed_kmh)[0])
-    v31_1 = next(f for f in filtering_velocities(v, f_hz, 1) if f.equation == 31).speed_kmh[0]  # 2 a_c f
+    v31_1 = filtering_family(v, f_hz, 31, 1).speed_kmh[0]  # 2 a_c f
     n = max(int(np.floor(v31_1 / s)) + 1, int(at_least))
     if n > N_MAX_LIMIT:
         raise ValueError(f"reaching below {s} km/h at {f_hz} Hz needs n_max = {n} > {N_MAX_LIMIT}")
@@ -531,7 +526,7 @@ def outer_phase_rate(vehicle: Vehicle, f_hz: float, speed_kmh: float) -> float:
     """
     from railride._checks import positive_scalar, speed_ms
 
-    v = _check_vehicle(vehicle)
+    v = checked_vehicle("vehicle", vehicle)
     omega = 2 * np.pi * positive_scalar("f_hz", f_hz, "Hz")
     d = float(np.max(np.abs(v.wheelset_offsets)))
     return float(omega * d / speed_ms(speed_kmh) ** 2 * speed_ms(1.0))
@@ -684,26 +679,12 @@ def fig10_data(
     >>> d.psd.shape, d.label("C", "bounce")
     ((2, 3, 3), 'C, 1.17 Hz')
     """
-    v = _check_vehicle(vehicle)
+    v = checked_vehicle("vehicle", vehicle)
     fr = _resonances(v, freq)
     s = SPEEDS_FIG10_KMH if speeds_kmh is None else _speeds("speeds_kmh", speeds_kmh)
     tr = point_transfer(v, [fr[m] for m in _MODES])
     fams = {m: filtering_velocities(v, fr[m], n_max) for m in _MODES}
     return Fig10Data(np.asarray(s, dtype=float), fr, acceleration_psd(tr, s, track), fams, tr, track, int(n_max))
-
-
-_EQ_COLOR = {28: "#8e44ad", 29: "#d68910", 30: "0.25", 31: "#7f8c8d"}
-
-
-def _mark_filtering(ax, families: Sequence[FilterFamily], lo: float, hi: float) -> None:
-    """One row of ticks per equation along the top of the panel, faint lines for eqs. (30)–(31)."""
-    for row, fam in enumerate(families):
-        inside = fam.speed_kmh[(fam.speed_kmh >= lo) & (fam.speed_kmh <= hi)]
-        ax.plot(inside, np.full(inside.size, 0.97 - 0.05 * row), "|", ms=7, mew=1.3, color=_EQ_COLOR[fam.equation],
-                transform=ax.get_xaxis_transform(), label=f"eq. ({fam.equation})")
-        if fam.equation in (30, 31):
-            for speed in inside:
-                ax.axvline(speed, color=_EQ_COLOR[fam.equation], lw=0.5, alpha=0.35, ls="--" if row == 2 else ":")
 
 
 def plot_fig10(data: Fig10Data):
@@ -730,7 +711,7 @@ def plot_fig10(data: Fig10Data):
     fig, ax = paper_figure(10, 3, 1, figsize=(7.0, 8.5), sharex=True)
     lo, hi = float(data.speed_kmh[0]), float(data.speed_kmh[-1])
     for axis, (tag, mode) in zip(ax, (("a", "bounce"), ("b", "pitch"), ("c", "bending")), strict=True):
-        _mark_filtering(axis, data.families[mode], lo, hi)
+        mark_families(axis, data.families[mode], lo, hi)
         for point, m in CURVES_FIG10:
             if m == mode:
                 axis.semilogy(data.speed_kmh, data.curve(point, mode), color=POINT_COLORS[point], lw=1.5,
@@ -879,7 +860,7 @@ def fig11_data(
     >>> d.at_bending.shape
     (2, 2)
     """
-    v = _check_vehicle(vehicle)
+    v = checked_vehicle("vehicle", vehicle)
     fb = _bending("bending_hz", bending_hz)
     f = F_FIG9_HZ if f_hz is None else np.asarray(f_hz, dtype=float)
     s = SPEEDS_FIG10_KMH if speeds_kmh is None else _speeds("speeds_kmh", speeds_kmh)
@@ -1071,7 +1052,7 @@ def fig12_data(vehicle: Vehicle, *, track: str = "low", speeds_kmh: Sequence[flo
     >>> round(float(d.n_mv[0, 0]), 3), d.paper_250["C"]
     (1.921, 1.91)
     """
-    v = _check_vehicle(vehicle)
+    v = checked_vehicle("vehicle", vehicle)
     s = SPEEDS_FIG12_KMH if speeds_kmh is None else _speeds("speeds_kmh", speeds_kmh)
     tr = point_transfer(v, comfort_grid())
     ci = comfort_index(tr, s, track)
@@ -1361,7 +1342,7 @@ def fig13_data(
     >>> [round(float(x), 3) for x in d.cut(250.0)[:, 0]]
     [2.187, 0.994]
     """
-    v = _check_vehicle(vehicle)
+    v = checked_vehicle("vehicle", vehicle)
     fb = _bending("bending_hz", bending_hz)
     s = SPEEDS_FIG12_KMH if speeds_kmh is None else _speeds("speeds_kmh", speeds_kmh)
     grid = comfort_grid()
@@ -1370,8 +1351,7 @@ def fig13_data(
         c = comfort_index(point_transfer(v.with_bending_frequency(float(x)), grid), s, track)
         n_mv[i] = [np.atleast_1d(getattr(c, p)) for p in POINTS]
     lines = {
-        eq: np.array([next(f.speed_kmh for f in filtering_velocities(v, float(x), 8) if f.equation == eq) for x in fb])
-        for eq in (30, 31)
+        eq: np.array([filtering_family(v, float(x), eq, 8).speed_kmh for x in fb]) for eq in (30, 31)
     }
     cuts = tuple(float(x) for x in _speeds("cut_speeds_kmh", cut_speeds_kmh))
     return Fig13Data(fb, np.asarray(s, dtype=float), n_mv, cuts, lines, track)

@@ -679,12 +679,11 @@ def match_claims_data(vehicle: rr.Vehicle, track: str = "low", *, n_draws: int =
     5
     """
     from railride.analysis import local_minima
-    from railride.evidence import SPEED_RANGE_KMH, match_test, velocities_in_range
+    from railride.evidence import match_test, velocities_in_range
+    from railride.figures.results import fig10_data, fig12_data
 
-    freq = rr.paper.resonance_frequencies(vehicle)
-    f3 = [freq["bounce"], freq["pitch"], freq["bending"]]
-    speeds10 = np.linspace(*SPEED_RANGE_KMH, 11501)
-    psd10 = rr.acceleration_psd(rr.point_transfer(vehicle, f3), speeds10, track)  # (S, 3 points, 3 freqs)
+    d10 = fig10_data(vehicle, track=track)  # the curves of Fig. 10 and Fig. 12 themselves
+    f3 = [d10.resonances_hz[mode] for mode in ("bounce", "pitch", "bending")]
     rows: dict[str, list] = {name: [] for name in MatchClaims.__dataclass_fields__}
 
     def add(claim: str, minima: NDArray[np.float64], freqs: list[float], window: float) -> None:
@@ -698,11 +697,10 @@ def match_claims_data(vehicle: rr.Vehicle, track: str = "low", *, n_draws: int =
             rows[name].append(value)
 
     for label, k, fi in (("bounce", 0, 0), ("pitch", 1, 1), ("pitch", 2, 1), ("bending", 0, 2)):
-        x = local_minima(speeds10, psd10[:, k, fi], min_prominence=0.3).x
+        x = local_minima(d10.speed_kmh, d10.psd[:, k, fi], min_prominence=0.3).x
         add(f"Fig. 10: PSD at {rr.POINTS[k]}, {label} frequency ({f3[fi]:.3g} Hz)", x, [f3[fi]], 2.0)
-    speeds12 = np.arange(20.0, 250.01, 1.0)
-    ci = rr.comfort_index(rr.point_transfer(vehicle, rr.comfort_grid()), speeds12, track)
-    pooled = [local_minima(speeds12, getattr(ci, p), min_prominence=0.001, log=False).x for p in rr.POINTS]
+    d12 = fig12_data(vehicle, track=track)
+    pooled = [local_minima(d12.speed_kmh, d12.n_mv[k], min_prominence=0.001, log=False).x for k in range(3)]
     add("Fig. 12: N_MVZ at C, B1, B2 (pooled)", np.concatenate(pooled), f3, 3.0)
     return MatchClaims(**rows)
 
@@ -793,7 +791,9 @@ def sensitivity_250_data(vehicle: rr.Vehicle, track: str = "low", speed_kmh: flo
     >>> ft.sensitivity_250_data(rr.PAPER_VEHICLE).ranking()[0]
     'B2 > C > B1'
     """
-    from scipy import signal
+    from dataclasses import replace
+
+    from railride.weighting import PAPER_LITERAL_WB
 
     grid = rr.comfort_grid()
     cases: list[tuple[str, rr.ComfortIndex]] = []
@@ -805,14 +805,10 @@ def sensitivity_250_data(vehicle: rr.Vehicle, track: str = "low", speed_kmh: flo
             cases.append((f"bending damping {100 * zeta:g} %",
                           rr.comfort_index(vehicle.replace(bending_damping_ratio=zeta), speed_kmh, track)))
     c = rr.EN12299_WB
-    q3 = rr.WeightingConstants(**{**c.__dict__, "q3": c.q2})
+    q3 = replace(c, q3=c.q2)
     cases.append((f"W_b: Q_3 = {c.q2:g} at f_5", rr.comfort_index(tr, speed_kmh, track, weighting=q3)))
-    w2 = 2 * np.pi * c.f2
-    _, lit = signal.freqs([w2**2], [1.0, w2 / c.q2, w2**2], worN=2 * np.pi * grid)
-    _, std = signal.freqs([w2**2], [1.0, w2 / c.q1, w2**2], worN=2 * np.pi * grid)
-    literal = rr.PointTransfer(f_hz=tr.f_hz, h=tr.h * np.abs(lit / std), a_c=tr.a_c, a_b=tr.a_b)
-    cases.append((f"W_a: Q = {c.q2:g} on the {c.f2:g} Hz low-pass (literal eq. 20)",
-                  rr.comfort_index(literal, speed_kmh, track)))
+    cases.append((f"W_a: Q = {PAPER_LITERAL_WB.lowpass_q:g} on the {c.f2:g} Hz low-pass (literal eq. 20)",
+                  rr.comfort_index(tr, speed_kmh, track, weighting=PAPER_LITERAL_WB)))
     cases.append(("running backwards", rr.comfort_index(tr.reversed(), speed_kmh, track)))
     for dv in (-10.0, -5.0, 5.0, 10.0):
         cases.append((f"speed {speed_kmh + dv:g} km/h", rr.comfort_index(tr, speed_kmh + dv, track)))
