@@ -45,17 +45,14 @@ class _Parser(argparse.ArgumentParser):
 
 
 def _dumps(data: object) -> str:
-    """JSON text of ``data``; ``ValueError`` rather than NaN or Infinity, which are not JSON."""
-    return json.dumps(data, indent=2, allow_nan=False)
+    """JSON text of ``data`` (every ``--json`` output goes through here): strict, never NaN or Infinity.
 
-
-def _refuse_constant(name: str) -> NoReturn:
-    raise ValueError(f"the result holds {name}, which is not a number JSON can carry")
-
-
-def _checked_json(text: str) -> str:
-    """``text`` re-serialised strictly: valid JSON with no NaN/Infinity, whatever the subcommand produced."""
-    return _dumps(json.loads(text, parse_constant=_refuse_constant))
+    Raises ``ValueError`` for a non-finite number, which JSON cannot carry.
+    """
+    try:
+        return json.dumps(data, indent=2, allow_nan=False)
+    except ValueError:
+        raise ValueError("the result holds NaN or infinity, which is not a number JSON can carry") from None
 
 
 def _vehicle(path: str | None) -> Vehicle:
@@ -69,15 +66,14 @@ def _cmd_comfort(args: argparse.Namespace) -> str:
     ci = comfort_index(vehicle, args.speed, args.track)
     values = ci.as_dict()
     if args.json:
-        return json.dumps(
+        return _dumps(
             {
                 "N_MV": values,
                 "speed_kmh": args.speed,
                 "track": args.track,
                 "bands_hz": {k: list(v) for k, v in DEFAULT_BANDS_HZ.items()},
                 "vehicle": vehicle.as_dict(),
-            },
-            indent=2,
+            }
         )
     lines = [f"N_MVZ at {args.speed:g} km/h, {args.track}-quality track (EN 12299 partial index, eqs. 26-27)"]
     lines += [f"  {k:3s} {v:6.3f}  {comfort_category(v)}" for k, v in values.items()]
@@ -114,7 +110,7 @@ def _cmd_comfort_beyond(args: argparse.Namespace) -> str:
                  f"at {args.speed:g} km/h, {args.track}-quality track")
     if args.json:
         doc = {label: values, "speed_kmh": args.speed, "track": args.track, **extra, "vehicle": vehicle.as_dict()}
-        return json.dumps(doc, indent=2, allow_nan=False)
+        return _dumps(doc)
     lines = [title] + [f"  {k:3s} {v:6.3f}" for k, v in values.items()]
     return "\n".join(lines)
 
@@ -122,9 +118,8 @@ def _cmd_comfort_beyond(args: argparse.Namespace) -> str:
 def _cmd_modes(args: argparse.Namespace) -> str:
     found = modes(_vehicle(args.vehicle))
     if args.json:
-        return json.dumps(
-            [{"name": m.name, "frequency_hz": m.frequency_hz, "damping_ratio": m.damping_ratio} for m in found],
-            indent=2,
+        return _dumps(
+            [{"name": m.name, "frequency_hz": m.frequency_hz, "damping_ratio": m.damping_ratio} for m in found]
         )
     lines = [f"{'mode':28s} {'f [Hz]':>8s} {'damping':>8s}"]
     lines += [f"{m.name:28s} {m.frequency_hz:8.3f} {m.damping_ratio:8.3f}" for m in found]
@@ -134,7 +129,7 @@ def _cmd_modes(args: argparse.Namespace) -> str:
 def _cmd_filtering(args: argparse.Namespace) -> str:
     families = filtering_velocities(_vehicle(args.vehicle), args.frequency, args.nmax)
     if args.json:
-        return json.dumps(
+        return _dumps(
             {
                 "frequency_hz": args.frequency,
                 "n_max": args.nmax,
@@ -148,8 +143,7 @@ def _cmd_filtering(args: argparse.Namespace) -> str:
                     }
                     for fam in families
                 ],
-            },
-            indent=2,
+            }
         )
     lines = [f"Geometric filtering velocities at {args.frequency:g} Hz (km/h), n up to {args.nmax}"]
     for fam in families:
@@ -167,7 +161,7 @@ def _cmd_reproduce(args: argparse.Namespace) -> str:
 
     written = reproduce_all(args.out, _vehicle(args.vehicle))
     if args.json:
-        return json.dumps({"out": args.out, "files": sorted(p.name for p in written)}, indent=2)
+        return _dumps({"out": args.out, "files": sorted(p.name for p in written)})
     return f"wrote {len(written)} files to {args.out}: figures fig01-fig13 (PNG, PDF, CSV), table01, table02, scorecard"
 
 
@@ -247,7 +241,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     try:
         args = parser.parse_args(argv)
         text = args.run(args)
-        _write(_checked_json(text) if getattr(args, "json", False) else text)
+        _write(text)
     except BrokenPipeError:
         # the reader closed the pipe: nothing more to say; point stdout at devnull so the flush at exit is quiet
         devnull = os.open(os.devnull, os.O_WRONLY)
