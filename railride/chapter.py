@@ -19,7 +19,7 @@ from typing import Any
 
 import numpy as np
 
-from railride.paper import Comparison, assert_reproduced, published_values, reproduce
+from railride.paper import NOT_APPLICABLE, Comparison, assert_reproduced, published_values, reproduce
 from railride.plotting import apply_house_style
 from railride.vehicle import PAPER_VEHICLE, Vehicle, checked_vehicle, vehicle_from_file
 
@@ -303,7 +303,7 @@ def compare_with_paper(vehicle: Vehicle, *entry_ids: str) -> Any:
         {
             "ours": [f"{x:.4g}" for x in ours],
             "unit": [by_id[i].unit for i in entry_ids],
-            "verdict": ["paper's value does not apply (not the vehicle of Table 1)"] * len(entry_ids),
+            "verdict": [NOT_APPLICABLE] * len(entry_ids),
         },
         index=pd.Index([by_id[i].quantity for i in entry_ids], name="quantity"),
     )

@@ -26,6 +26,7 @@ from railride.vehicle import PAPER_VEHICLE, Vehicle, checked_vehicle
 
 __all__ = [
     "ERRATA",
+    "NOT_APPLICABLE",
     "Erratum",
     "FREQUENCIES_HZ",
     "PAPER_ITEMS",
@@ -59,6 +60,9 @@ PAPER_ITEMS = {
     "fig-13": "Ride comfort index versus bending frequency",
 }
 """Every figure and table of the paper, by the glue key of the book cell that reproduces it."""
+
+NOT_APPLICABLE = "paper's value does not apply (not the vehicle of Table 1)"
+"""The verdict of every comparison with the paper for a vehicle other than Table 1."""
 
 FREQUENCIES_HZ = {"bounce": 1.17, "pitch": 1.53, "bending": 8.0}
 """The resonance frequencies at which the paper evaluates eqs. (28)–(31) (Figs. 7–8)."""
@@ -453,7 +457,7 @@ def scorecard_columns(vehicle: Vehicle = PAPER_VEHICLE) -> dict[str, list[str]]:
     else:
         ours = [reproduce(e.id, vehicle) for e in entries]
         deviation = ["—"] * len(entries)
-        verdict = ["paper's value does not apply (not the vehicle of Table 1)"] * len(entries)
+        verdict = [NOT_APPLICABLE] * len(entries)
     return {
         "id": [e.id for e in entries],
         "quantity": [e.quantity for e in entries],

@@ -20,8 +20,8 @@ from railride.vehicle import PAPER_VEHICLE, Vehicle, checked_vehicle
 __all__ = ["reproduce_all"]
 
 
-def _outputs(vehicle: Vehicle) -> list[tuple[str, Callable[[Path], list[Path]]]]:
-    """(name, writer) for every item, in order; a writer takes the output folder and returns the files it wrote."""
+def _writers(vehicle: Vehicle) -> list[Callable[[Path], list[Path]]]:
+    """One writer per item, in order; a writer takes the output folder and returns the files it wrote."""
     import matplotlib.pyplot as plt
 
     from railride.figures import PAPER_FIGURES
@@ -57,13 +57,11 @@ def _outputs(vehicle: Vehicle) -> list[tuple[str, Callable[[Path], list[Path]]]]
 
         return write
 
-    items = [(key, figure(key)) for key in PAPER_FIGURES]
-    items += [
-        ("table01", table("table01", lambda: table1_columns(vehicle))),
-        ("table02", table("table02", table2_columns)),
-        ("scorecard", table("scorecard", lambda: scorecard_columns(vehicle))),
+    return [figure(key) for key in PAPER_FIGURES] + [
+        table("table01", lambda: table1_columns(vehicle)),
+        table("table02", table2_columns),
+        table("scorecard", lambda: scorecard_columns(vehicle)),
     ]
-    return items
 
 
 def reproduce_all(out_dir: str | Path, vehicle: Vehicle = PAPER_VEHICLE, *, progress: bool | None = None) -> list[Path]:
@@ -111,7 +109,6 @@ def reproduce_all(out_dir: str | Path, vehicle: Vehicle = PAPER_VEHICLE, *, prog
     out.mkdir(exist_ok=True)
     show = sys.stderr.isatty() if progress is None else progress
     written: list[Path] = []
-    items = _outputs(vehicle)
-    for _name, write in tqdm(items, desc="reproducing", unit="item", disable=not show, file=sys.stderr):
+    for write in tqdm(_writers(vehicle), desc="reproducing", unit="item", disable=not show, file=sys.stderr):
         written += write(out)
     return written

@@ -486,13 +486,16 @@ def resolving_grid(
     return np.concatenate(out)
 
 
-def check_damped(resonances: tuple[tuple[str, float, float], ...] | None) -> None:
-    """``ValueError`` unless every mode is damped above :data:`~railride._checks.MIN_DAMPING_RATIO`."""
+def check_damped(resonances: tuple[tuple[str, float, float], ...] | None, what: str = "the comfort index") -> None:
+    """``ValueError`` unless every mode is damped above :data:`~railride._checks.MIN_DAMPING_RATIO`.
+
+    ``what`` names the result that an undamped mode makes unbounded, in the message.
+    """
     for name, fn, zeta in resonances or ():
         if zeta < _checks.MIN_DAMPING_RATIO:
             raise ValueError(
                 f"mode {name!r} ({fn:.4g} Hz) is undamped (damping ratio {zeta:.2g}, below the floor "
-                f"{_checks.MIN_DAMPING_RATIO:g}): the comfort index is unbounded at its resonance"
+                f"{_checks.MIN_DAMPING_RATIO:g}): {what} is unbounded at its resonance"
             )
 
 
@@ -662,7 +665,7 @@ def resolved_transfer(
     vehicle = checked_vehicle("vehicle", vehicle)
     speeds = checked_speed_kmh(speed_kmh)
     resonances = _resonances(vehicle)
-    check_damped(resonances)
+    check_damped(resonances, what)
     delay = float(speeds.min()) * _checks.KMH / (2 * (vehicle.a_c + vehicle.a_b))
     edges = sorted({e for lo, hi in bands for e in (lo, hi)})
     f = resolving_grid(edges, df_hz, resonances, delay)

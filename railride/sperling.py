@@ -39,6 +39,7 @@ from numpy.typing import ArrayLike, NDArray
 import railride as rr
 from railride._checks import band, positive_array, positive_scalar
 from railride.comfort import MAX_DF_HZ
+from railride.response import resolved_transfer
 
 __all__ = ["SPERLING_BAND_HZ", "sperling_weighting", "sperling_wz", "SperlingIndex", "sperling_index"]
 
@@ -217,9 +218,10 @@ def sperling_index(
         step = positive_scalar("df_hz", df_hz, "Hz")
         if step > MAX_DF_HZ:
             raise ValueError(f"df_hz must be at most {MAX_DF_HZ} Hz to resolve the response, got {step!r}")
-        if not np.any(rr.system_matrices(model).C):
-            raise ValueError("the vehicle has no damping at all: its resonant response, and W_z, are unbounded")
-        model = rr.point_transfer(model, np.linspace(lo, hi, int(np.ceil((hi - lo) / step - 1e-9)) + 1))
+        # the accuracy mechanism of the comfort index: every mode damped, resonances and delay ripple resolved,
+        # the grid halved until W_z's mean square no longer changes
+        model, _ = resolved_transfer(model, [(lo, hi)] * 3, speed_kmh, step, lambda f: sperling_weighting(f) ** 2,
+                                     "Sperling's W_z", track)
     elif not isinstance(model, rr.PointTransfer):
         raise ValueError(f"model must be a Vehicle or a PointTransfer, got {type(model).__name__}")
     f = model.f_hz

@@ -88,3 +88,11 @@ def test_bad_models_and_bands_are_refused():
         sperling_index(rr.PAPER_VEHICLE, 100.0, df_hz=0.5)
     with pytest.raises(ValueError, match="grid"):
         sperling_index(rr.point_transfer(rr.PAPER_VEHICLE, np.linspace(1.0, 10.0, 901)), 100.0)
+
+
+def test_a_vehicle_with_an_undamped_mode_is_refused_not_given_a_grid_dependent_index():
+    # vertical dampers at zero leave the carbody bounce damped only by the longitudinal links (zeta ~ 5e-5):
+    # its resonance is unbounded, so W_z would only measure the grid
+    undamped = rr.PAPER_VEHICLE.replace(secondary_vertical_damping=0.0, primary_vertical_damping=0.0)
+    with pytest.raises(ValueError, match=r"mode 'carbody bounce' .* is undamped .* Sperling's W_z is unbounded"):
+        sperling_index(undamped, 250.0)

@@ -41,9 +41,8 @@ def run(source: Path) -> float:
     )
     client.execute()
     elapsed = time.perf_counter() - start
-    for i, cell in enumerate(nb.cells):  # no dates, no random ids in the stored notebook: diffs show what changed
+    for cell in nb.cells:  # no dates in the stored notebook: diffs show what changed
         cell.metadata.pop("execution", None)
-        cell.id = f"cell-{i:03d}"
     nb.metadata.get("jupytext", {}).pop("text_representation", None)
     nbformat.write(nb, source.with_suffix(".ipynb"))
     return elapsed
