@@ -30,7 +30,8 @@ from numpy.typing import ArrayLike, NDArray
 from scipy.stats import binom
 
 import railride as rr
-from railride._checks import positive_array, positive_scalar
+from railride._checks import KMH, positive_array, positive_scalar
+from railride.geometric import N_MAX_LIMIT
 
 __all__ = ["SPEED_RANGE_KMH", "velocities_in_range", "chance_rate", "MatchTest", "match_test"]
 
@@ -93,15 +94,13 @@ def velocities_in_range(
     margin = float(margin_kmh)
     if not np.isfinite(margin) or margin < 0:
         raise ValueError(f"margin_kmh must be finite and >= 0, got {margin_kmh!r}")
-    freqs = positive_array("f_hz", list(f_hz), "Hz").ravel()
-    if freqs.size == 0:
-        raise ValueError("f_hz must hold at least one frequency")
+    freqs = positive_array("f_hz", list(f_hz), "Hz").ravel()  # refuses an empty list
     floor = max(lo - margin, 1e-9)
     out = []
     for f in freqs:
         # largest velocity of any family is 4 a_c f; the n-th is about 2 a f / n, so this n reaches below the floor
-        n_max = int(np.ceil(4 * vehicle.a_c * f * 3.6 / floor)) + 1
-        for fam in rr.filtering_velocities(vehicle, float(f), min(n_max, 10_000)):
+        n_max = int(np.ceil(4 * vehicle.a_c * f / KMH / floor)) + 1
+        for fam in rr.filtering_velocities(vehicle, float(f), min(n_max, N_MAX_LIMIT)):
             out.append(fam.speed_kmh[(fam.speed_kmh >= lo - margin) & (fam.speed_kmh <= hi + margin)])
     return np.sort(np.concatenate(out))
 
@@ -205,9 +204,9 @@ class MatchTest:
 
 def _nearest_distance(x: NDArray[np.float64], v: NDArray[np.float64]) -> NDArray[np.float64]:
     """Distance from each ``x`` to the nearest of the sorted ``v``."""
-    j = np.clip(np.searchsorted(v, x), 1, v.size - 1) if v.size > 1 else np.zeros(x.shape, dtype=int)
     if v.size == 1:
         return np.abs(x - v[0])
+    j = np.clip(np.searchsorted(v, x), 1, v.size - 1)
     return np.minimum(np.abs(x - v[j - 1]), np.abs(x - v[j]))
 
 

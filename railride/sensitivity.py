@@ -9,6 +9,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
+from functools import cache
 
 import numpy as np
 from numpy.typing import NDArray
@@ -178,6 +179,7 @@ def value_for_index(
     if not lo < hi:
         raise ValueError(f"bracket must be (lower, upper) with lower < upper, got {bracket!r}")
 
+    @cache  # brentq evaluates the bracket ends again: each value is solved once
     def excess(x: float) -> float:
         return float(getattr(comfort_index(vehicle.replace(**{field: x}), speed_kmh, track), point)) - target
 
