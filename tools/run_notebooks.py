@@ -30,6 +30,18 @@ def chapter_sources() -> list[Path]:
     return sorted(p for p in BOOK.glob("*.md") if p.read_text(encoding="utf-8").startswith("---\njupytext:"))
 
 
+def _merged_streams(outputs: list) -> list:
+    """Adjacent stream outputs of one name joined: how the kernel chunks a cell's prints is timing, not content."""
+    merged: list = []
+    for out in outputs:
+        last = merged[-1] if merged else None
+        if out.output_type == "stream" and last is not None and last.output_type == "stream" and last.name == out.name:
+            merged[-1].text += out.text
+        else:
+            merged.append(out)
+    return merged
+
+
 def run(source: Path) -> float:
     """Execute ``source`` (a ``.md`` notebook) and write the ``.ipynb`` beside it; return the wall time [s]."""
     nb = jupytext.read(source)
@@ -43,6 +55,8 @@ def run(source: Path) -> float:
     elapsed = time.perf_counter() - start
     for cell in nb.cells:  # no dates in the stored notebook: diffs show what changed
         cell.metadata.pop("execution", None)
+        if cell.cell_type == "code":
+            cell.outputs = _merged_streams(cell.outputs)
     nb.metadata.get("jupytext", {}).pop("text_representation", None)
     nbformat.write(nb, source.with_suffix(".ipynb"))
     return elapsed
