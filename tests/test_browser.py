@@ -350,10 +350,15 @@ def _new_page(ws, origin) -> Page:
 
 
 def _reply(ws, wanted):
-    while True:
+    # the socket is shared with every Page, whose _receive leaves its last, short timeout on it (0.05 s while
+    # settling): without resetting it, a target that takes longer than that to create timed the whole module out
+    ws.settimeout(TIMEOUT)
+    deadline = time.monotonic() + TIMEOUT
+    while time.monotonic() < deadline:
         msg = json.loads(ws.recv())
         if msg.get("id") == wanted:
             return msg["result"]
+    raise TimeoutError(f"no answer to browser command {wanted} within {TIMEOUT} s")
 
 
 @pytest.fixture(scope="module")
