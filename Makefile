@@ -36,6 +36,7 @@ test: lint unit nbval bookcheck browser
 
 lint: $(STAMP)
 	$(BIN)/ruff check railride tests benchmarks tools book
+	$(BIN)/ruff format --check railride tests benchmarks tools
 
 unit: $(STAMP) $(PROFILE)
 	$(KERNELS) $(BIN)/python -m pytest tests --ignore=tests/test_browser.py

@@ -114,8 +114,9 @@ def real_array(name: str, values: ArrayLike, unit: str, *, allow_empty: bool = F
     try:
         arr = np.asarray(values)
     except (TypeError, ValueError, OverflowError):
-        raise TypeError(f"{name} must be a real number or an array of real numbers in {unit}, got {show(values)}") \
-            from None
+        raise TypeError(
+            f"{name} must be a real number or an array of real numbers in {unit}, got {show(values)}"
+        ) from None
     if arr.dtype.kind not in "iuf":
         what = {"b": "bools", "c": "complex numbers", "U": "strings", "S": "bytes"}.get(arr.dtype.kind, "objects")
         raise TypeError(f"{name} must hold real numbers in {unit}, got {what}: {show(values)}")
@@ -142,8 +143,9 @@ def positive_array(name: str, values: ArrayLike, unit: str, *, allow_empty: bool
     return arr
 
 
-def ranged_array(name: str, values: ArrayLike, unit: str, limits: tuple[float, float], what: str,
-                 reason: str) -> NDArray[np.float64]:
+def ranged_array(
+    name: str, values: ArrayLike, unit: str, limits: tuple[float, float], what: str, reason: str
+) -> NDArray[np.float64]:
     """``values`` finite, > 0 and within ``limits`` (inclusive), or an error naming ``name``, value and range."""
     arr = positive_array(name, values, unit)
     lo, hi = limits
@@ -171,8 +173,14 @@ def positive_scalar(name: str, value: object, unit: str) -> float:
 
 def speed_kmh(speed: ArrayLike, name: str = "speed_kmh") -> NDArray[np.float64]:
     """Validated running speed(s) in km/h, within :data:`SPEED_RANGE_KMH`."""
-    return ranged_array(name, speed, "km/h", SPEED_RANGE_KMH, "speed",
-                        "a running vehicle, up to the wheel-rail speed record of 575 km/h")
+    return ranged_array(
+        name,
+        speed,
+        "km/h",
+        SPEED_RANGE_KMH,
+        "speed",
+        "a running vehicle, up to the wheel-rail speed record of 575 km/h",
+    )
 
 
 def speed_ms(speed: ArrayLike, name: str = "speed_kmh") -> NDArray[np.float64]:
@@ -182,8 +190,9 @@ def speed_ms(speed: ArrayLike, name: str = "speed_kmh") -> NDArray[np.float64]:
 
 def frequency(name: str, f_hz: ArrayLike) -> NDArray[np.float64]:
     """Validated frequency (or array of frequencies) in Hz, within :data:`FREQUENCY_RANGE_HZ`."""
-    return ranged_array(name, f_hz, "Hz", FREQUENCY_RANGE_HZ, "frequency",
-                        "quasi-static below, beyond the model's validity above")
+    return ranged_array(
+        name, f_hz, "Hz", FREQUENCY_RANGE_HZ, "frequency", "quasi-static below, beyond the model's validity above"
+    )
 
 
 def frequency_scalar(name: str, f_hz: object) -> float:
@@ -234,5 +243,9 @@ def finite_result(what: str, values: ArrayLike, cause: str | Callable[[], str]) 
     if not np.all(np.isfinite(arr)):
         bad = arr[~np.isfinite(arr)].flat[0]
         text = cause() if callable(cause) else cause
-        raise ValueError(short(f"{what} is not finite ({bad}) for {text}: the inputs are outside what the "
-                               "model can compute", MESSAGE_LIMIT))
+        raise ValueError(
+            short(
+                f"{what} is not finite ({bad}) for {text}: the inputs are outside what the model can compute",
+                MESSAGE_LIMIT,
+            )
+        )

@@ -89,8 +89,7 @@ def _beam(vehicle: object) -> Beam:
     """``vehicle`` if it reads as a beam (a ``Vehicle`` does), else ``TypeError`` naming the argument."""
     if not all(hasattr(vehicle, a) for a in _BEAM_ATTRIBUTES):
         raise TypeError(
-            f"vehicle must be a Vehicle (or an object with {', '.join(_BEAM_ATTRIBUTES)}), "
-            f"got {type(vehicle).__name__}"
+            f"vehicle must be a Vehicle (or an object with {', '.join(_BEAM_ATTRIBUTES)}), got {type(vehicle).__name__}"
         )
     return vehicle  # type: ignore[return-value]
 

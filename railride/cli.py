@@ -106,8 +106,10 @@ def _cmd_comfort_beyond(args: argparse.Namespace) -> str:
             "spectral_sigma_same_band": dict(zip(POINTS, res.sigma.tolist(), strict=True)),
             "band_hz": list(res.band_hz),
         }
-        title = (f"N_MV by the EN 12299 standard method (6 x P95 of 5-s rms, {res.duration_s:g} s, seed {res.seed}) "
-                 f"at {args.speed:g} km/h, {args.track}-quality track")
+        title = (
+            f"N_MV by the EN 12299 standard method (6 x P95 of 5-s rms, {res.duration_s:g} s, seed {res.seed}) "
+            f"at {args.speed:g} km/h, {args.track}-quality track"
+        )
     if args.json:
         doc = {label: values, "speed_kmh": args.speed, "track": args.track, **extra, "vehicle": vehicle.as_dict()}
         return _dumps(doc)
@@ -175,11 +177,19 @@ def _parser() -> _Parser:
     p = sub.add_parser("comfort", parents=[common], help="partial comfort index N_MVZ at C, B1, B2")
     p.add_argument("--speed", type=float, required=True, metavar="KMH", help="running speed in km/h")
     p.add_argument("--track", default="low", help=f"track quality: {' or '.join(TRACK_QUALITY)} (default low)")
-    p.add_argument("--method", choices=("gaussian", "standard"), default="gaussian",
-                   help="gaussian: eqs. 26-27 (default); standard: EN 12299 time-domain method, 6 x P95 of 5-s rms")
+    p.add_argument(
+        "--method",
+        choices=("gaussian", "standard"),
+        default="gaussian",
+        help="gaussian: eqs. 26-27 (default); standard: EN 12299 time-domain method, 6 x P95 of 5-s rms",
+    )
     p.add_argument("--seed", type=int, default=None, metavar="N", help="track realisation seed, >= 0 (standard method)")
-    p.add_argument("--index", choices=("nmv", "sperling"), default="nmv",
-                   help="nmv: comfort index N_MV (default); sperling: Sperling's ride index W_z")
+    p.add_argument(
+        "--index",
+        choices=("nmv", "sperling"),
+        default="nmv",
+        help="nmv: comfort index N_MV (default); sperling: Sperling's ride index W_z",
+    )
     p.set_defaults(run=_cmd_comfort)
 
     p = sub.add_parser("modes", parents=[common], help="natural frequencies and damping ratios")

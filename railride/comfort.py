@@ -69,8 +69,9 @@ def _step(df_hz: object) -> float:
     if step > MAX_DF_HZ:
         raise ValueError(f"df_hz must be at most {MAX_DF_HZ} Hz to resolve the response, got {step!r}")
     if step < _checks.STEP_RANGE_HZ[0]:
-        raise ValueError(f"df_hz must be at least {_checks.STEP_RANGE_HZ[0]:g} Hz (a grid of millions of nodes), "
-                         f"got {step!r}")
+        raise ValueError(
+            f"df_hz must be at least {_checks.STEP_RANGE_HZ[0]:g} Hz (a grid of millions of nodes), got {step!r}"
+        )
     return step
 
 
@@ -140,8 +141,14 @@ def comfort_grid(
         check_damped(resonances)
         return resolving_grid(edges, step, resonances)
     bands = _checked_bands(bands_hz)
-    transfer, _ = resolved_transfer(vehicle, [bands[k] for k in POINTS], speed_kmh, step,
-                                    lambda f: weighting_gain(f, "ab", weighting) ** 2, "the comfort index")
+    transfer, _ = resolved_transfer(
+        vehicle,
+        [bands[k] for k in POINTS],
+        speed_kmh,
+        step,
+        lambda f: weighting_gain(f, "ab", weighting) ** 2,
+        "the comfort index",
+    )
     return transfer.f_hz
 
 
@@ -265,9 +272,15 @@ def comfort_index(
     speeds = _checks.speed_kmh(speed_kmh)
     track_coefficient(track)  # an unknown track is refused before any solve
     if isinstance(model, Vehicle):
-        _, mean_square = resolved_transfer(model, [bands_hz[k] for k in POINTS], speeds, _step(df_hz),
-                                           lambda f: weighting_gain(f, "ab", weighting) ** 2, "the comfort index",
-                                           track)
+        _, mean_square = resolved_transfer(
+            model,
+            [bands_hz[k] for k in POINTS],
+            speeds,
+            _step(df_hz),
+            lambda f: weighting_gain(f, "ab", weighting) ** 2,
+            "the comfort index",
+            track,
+        )
         mean_square = mean_square.reshape(speeds.shape + (3,))
         return _result(speeds, track, mean_square)
     if not isinstance(model, PointTransfer):
@@ -275,10 +288,18 @@ def comfort_index(
     f = model.f_hz
     if np.diff(f).max(initial=0.0) > MAX_DF_HZ + 1e-12:
         raise ValueError(f"the transfer's frequency grid is coarser than {MAX_DF_HZ} Hz; solve it on comfort_grid()")
-    remedy = ("solve the transfer on railride.comfort_grid(vehicle=vehicle, speed_kmh=speeds), or pass the "
-              "vehicle itself")
-    mean_square = band_integrals(model, speeds, track, [bands_hz[k] for k in POINTS],
-                                 weighting_gain(f, "ab", weighting) ** 2, "the comfort index", remedy)
+    remedy = (
+        "solve the transfer on railride.comfort_grid(vehicle=vehicle, speed_kmh=speeds), or pass the vehicle itself"
+    )
+    mean_square = band_integrals(
+        model,
+        speeds,
+        track,
+        [bands_hz[k] for k in POINTS],
+        weighting_gain(f, "ab", weighting) ** 2,
+        "the comfort index",
+        remedy,
+    )
     return _result(speeds, track, mean_square)
 
 
@@ -300,8 +321,14 @@ def _index_on_grid(
     bands = _checked_bands(bands_hz)
     speeds = _checks.speed_kmh(speed_kmh)
     f = transfer.f_hz
-    out, _ = _integrate(transfer, speeds, track_coefficient(track), [bands[k] for k in POINTS],
-                        weighting_gain(f, "ab", weighting) ** 2, every_other=False)
+    out, _ = _integrate(
+        transfer,
+        speeds,
+        track_coefficient(track),
+        [bands[k] for k in POINTS],
+        weighting_gain(f, "ab", weighting) ** 2,
+        every_other=False,
+    )
     _checks.finite_result("the comfort index", out, lambda: f"speed_kmh = {_checks.show(speed_kmh)}")
     return _result(speeds, track, out.reshape(speeds.shape + (3,)))
 

@@ -163,8 +163,9 @@ def modes(vehicle: Vehicle) -> tuple[Mode, ...]:
         for (_, wn, zeta, shape), label in zip(members, ("in phase", "anti-phase"), strict=True):
             result.append(Mode(f"{kind}, {label}", float(wn / (2 * np.pi)), float(zeta), shape))
     for m in result:
-        _checks.finite_result(f"the frequency and damping ratio of mode {m.name!r}",
-                              [m.frequency_hz, m.damping_ratio], "this vehicle")
+        _checks.finite_result(
+            f"the frequency and damping ratio of mode {m.name!r}", [m.frequency_hz, m.damping_ratio], "this vehicle"
+        )
     return tuple(sorted(result, key=lambda m: m.frequency_hz))
 
 

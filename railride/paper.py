@@ -450,9 +450,7 @@ def scorecard_columns(vehicle: Vehicle = PAPER_VEHICLE) -> dict[str, list[str]]:
     if vehicle == PAPER_VEHICLE:
         card = scorecard(vehicle)
         ours = [c.ours for c in card]
-        deviation = [
-            "—" if c.entry.comparison == "majority" else f"{100 * c.deviation:+.1f} %" for c in card
-        ]
+        deviation = ["—" if c.entry.comparison == "majority" else f"{100 * c.deviation:+.1f} %" for c in card]
         verdict = [c.verdict for c in card]
     else:
         ours = [reproduce(e.id, vehicle) for e in entries]

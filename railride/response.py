@@ -322,8 +322,11 @@ def _solve(vehicle: Vehicle, f: NDArray[np.float64], resonances: tuple[tuple[str
     if np.any(bad):
         i = int(np.argmax(np.where(np.isfinite(kappa), kappa, np.inf)))
         near = min(resonances, key=lambda r: abs(r[1] - f[i]))
-        why = (f"mode {near[0]!r} ({near[1]:.4g} Hz) is undamped there" if near[2] < _checks.MIN_DAMPING_RATIO
-               else "the stiffness, damping and mass values are too far apart")
+        why = (
+            f"mode {near[0]!r} ({near[1]:.4g} Hz) is undamped there"
+            if near[2] < _checks.MIN_DAMPING_RATIO
+            else "the stiffness, damping and mass values are too far apart"
+        )
         raise ValueError(
             f"the dynamic stiffness is ill-conditioned at {f[i]:.6g} Hz (condition number {kappa[i]:.1e} > "
             f"{_checks.MAX_CONDITION_NUMBER:.0e}): the solve would lose the digits the response needs; {why}"
@@ -403,8 +406,7 @@ def band_weights(f_hz: NDArray[np.float64], lo_hz: float, hi_hz: float) -> NDArr
     tol = 1e-9
     if not (np.any(np.abs(f - lo) < tol) and np.any(np.abs(f - hi) < tol)):
         raise ValueError(
-            f"band ({lo}, {hi}) Hz must start and end on grid nodes; the grid spans "
-            f"{f[0]:.6g}–{f[-1]:.6g} Hz"
+            f"band ({lo}, {hi}) Hz must start and end on grid nodes; the grid spans {f[0]:.6g}–{f[-1]:.6g} Hz"
         )
     inside = (f >= lo - tol) & (f <= hi + tol)
     w = np.zeros_like(f)
@@ -466,8 +468,10 @@ def resolving_grid(
     step = df_hz
     if delay_period_hz is not None:
         step = min(step, delay_period_hz / _checks.STEPS_PER_DELAY_PERIOD)
-    pieces = [np.linspace(lo, hi, int(np.ceil((hi - lo) / step - 1e-9)) + 1) for lo, hi in zip(edges[:-1], edges[1:],
-                                                                                                 strict=True)]
+    pieces = [
+        np.linspace(lo, hi, int(np.ceil((hi - lo) / step - 1e-9)) + 1)
+        for lo, hi in zip(edges[:-1], edges[1:], strict=True)
+    ]
     base = np.unique(np.concatenate(pieces))
     sharp = [(fn, z * fn) for _, fn, z in resonances if z < 1]
     if not sharp:
@@ -499,8 +503,9 @@ def check_damped(resonances: tuple[tuple[str, float, float], ...] | None, what: 
             )
 
 
-def check_resolved(transfer: PointTransfer, speed_kmh: NDArray[np.float64], bands: list[tuple[float, float]],
-                   remedy: str) -> None:
+def check_resolved(
+    transfer: PointTransfer, speed_kmh: NDArray[np.float64], bands: list[tuple[float, float]], remedy: str
+) -> None:
     """Refuse (``ValueError``) to integrate ``transfer`` over ``bands`` at ``speed_kmh`` unless the grid is fine enough.
 
     With the transfer's modes: every mode damped (:func:`check_damped`); every

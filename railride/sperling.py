@@ -220,8 +220,9 @@ def sperling_index(
             raise ValueError(f"df_hz must be at most {MAX_DF_HZ} Hz to resolve the response, got {step!r}")
         # the accuracy mechanism of the comfort index: every mode damped, resonances and delay ripple resolved,
         # the grid halved until W_z's mean square no longer changes
-        model, _ = resolved_transfer(model, [(lo, hi)] * 3, speed_kmh, step, lambda f: sperling_weighting(f) ** 2,
-                                     "Sperling's W_z", track)
+        model, _ = resolved_transfer(
+            model, [(lo, hi)] * 3, speed_kmh, step, lambda f: sperling_weighting(f) ** 2, "Sperling's W_z", track
+        )
     elif not isinstance(model, rr.PointTransfer):
         raise ValueError(f"model must be a Vehicle or a PointTransfer, got {type(model).__name__}")
     f = model.f_hz

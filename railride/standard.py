@@ -914,8 +914,15 @@ def standard_comfort_index(
     for i in _progress(range(flat.size), flat.size, progress):
         for r in range(n_real):
             inputs = wheelset_inputs(
-                vehicle, float(flat[i]), track, seed=seed, realisation=r, duration_s=dur, fs_hz=fs,
-                f_max_hz=f_max_hz, random_amplitudes=random_amplitudes,
+                vehicle,
+                float(flat[i]),
+                track,
+                seed=seed,
+                realisation=r,
+                duration_s=dur,
+                fs_hz=fs,
+                f_max_hz=f_max_hz,
+                random_amplitudes=random_amplitudes,
             )
             aw = apply_weighting(carbody_acceleration(model, inputs), weighting)
             rms5[i, r] = window_rms(aw, fs)
@@ -947,4 +954,3 @@ def _sigma_grid(band: tuple[float, float], df_hz: float = 0.01) -> NDArray[np.fl
     2 % bending peak, half-width 0.16 Hz)."""
     lo, hi = band
     return np.linspace(lo, hi, int(np.ceil((hi - lo) / df_hz)) + 1)
-

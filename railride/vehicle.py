@@ -81,29 +81,52 @@ __all__ = [
 
 PARAMETER_RANGES: dict[str, tuple[float, float, str, str]] = {
     # field: (lowest accepted, highest accepted, SI unit, reason and source)
-    "carbody_mass": (5e3, 2e5, "kg",
-                     "empty tram module ~10 t to loaded double-deck coach ~90 t, a factor 2 beyond (Table 1: 34 t)"),
+    "carbody_mass": (
+        5e3,
+        2e5,
+        "kg",
+        "empty tram module ~10 t to loaded double-deck coach ~90 t, a factor 2 beyond (Table 1: 34 t)",
+    ),
     "carbody_length": (5.0, 50.0, "m", "tram modules from ~6 m to coaches of 26–28 m, generous (Table 1: 26 m)"),
-    "carbody_inertia": (1e3, 2e8, "kg m^2",
-                        "m_c r^2 with radius of gyration r from 0.1 to 0.5 L_c over the mass and length ranges"),
-    "bending_stiffness": (1e7, 1e12, "N m^2",
-                          "about 2.5 decades either side of Table 1 (3.02e9); f_c is checked as well"),
-    "bending_damping_ratio": (0.0, 0.2, "-",
-                              "measured carbody structural damping is 1–3 %, damped floors reach ~8 %; 0.2 generous"),
+    "carbody_inertia": (
+        1e3,
+        2e8,
+        "kg m^2",
+        "m_c r^2 with radius of gyration r from 0.1 to 0.5 L_c over the mass and length ranges",
+    ),
+    "bending_stiffness": (
+        1e7,
+        1e12,
+        "N m^2",
+        "about 2.5 decades either side of Table 1 (3.02e9); f_c is checked as well",
+    ),
+    "bending_damping_ratio": (
+        0.0,
+        0.2,
+        "-",
+        "measured carbody structural damping is 1–3 %, damped floors reach ~8 %; 0.2 generous",
+    ),
     "bogie_mass": (5e2, 2e4, "kg", "light tram bogie ~1.5 t to motor bogie ~15 t (Table 1: 3.2 t)"),
     "bogie_inertia": (1e2, 5e4, "kg m^2", "about 1.5 decades either side of Table 1 (2.05e3 kg m^2)"),
-    "carbody_wheelbase": (2.0, 45.0, "m",
-                          "bogie-centre distance of short tram modules to long coaches (Table 1: 19 m)"),
+    "carbody_wheelbase": (
+        2.0,
+        45.0,
+        "m",
+        "bogie-centre distance of short tram modules to long coaches (Table 1: 19 m)",
+    ),
     "bogie_wheelbase": (1.0, 4.5, "m", "passenger bogies 1.8–3 m, generous (Table 1: 2.56 m)"),
     "h_carbody": (0.0, 3.0, "m", "a lever arm within the carbody height (below the ~4.3 m loading gauge)"),
     "h_bogie": (0.0, 1.0, "m", "a lever arm within the bogie frame, below a wheel diameter"),
-    "secondary_vertical_stiffness": (1e4, 1e8, "N/m",
-                                     "per bogie; two decades either side of Table 1 (1.2e6), > 0 to carry the body"),
+    "secondary_vertical_stiffness": (
+        1e4,
+        1e8,
+        "N/m",
+        "per bogie; two decades either side of Table 1 (1.2e6), > 0 to carry the body",
+    ),
     "secondary_vertical_damping": (0.0, 5e6, "N s/m", "per bogie; up to ~150 times Table 1 (34.3e3)"),
     "secondary_longitudinal_stiffness": (0.0, 1e8, "N/m", "per bogie; up to 25 times Table 1 (4e6); 0: no link"),
     "secondary_longitudinal_damping": (0.0, 5e6, "N s/m", "per bogie; up to 100 times Table 1 (50e3)"),
-    "primary_vertical_stiffness": (1e5, 1e9, "N/m",
-                                   "per wheelset; ~1.3 decades below to 2.7 above Table 1 (2.2e6)"),
+    "primary_vertical_stiffness": (1e5, 1e9, "N/m", "per wheelset; ~1.3 decades below to 2.7 above Table 1 (2.2e6)"),
     "primary_vertical_damping": (0.0, 5e6, "N s/m", "per wheelset; up to ~200 times Table 1 (26.1e3)"),
 }
 """Physical range of every :class:`Vehicle` field: ``(lo, hi, unit, reason)``, both bounds accepted.
@@ -311,7 +334,7 @@ class Vehicle:
                 "modes; above 200 Hz it is rigid for this model)"
             )
 
-# -- derived geometry -------------------------------------------------
+    # -- derived geometry -------------------------------------------------
     @property
     def a_c(self) -> float:
         """Half the carbody wheelbase, a_c [m].
@@ -568,8 +591,9 @@ def load_overrides(path: str | Path) -> dict[str, Any]:
     except (ValueError, tomllib.TOMLDecodeError) as exc:  # JSONDecodeError, TOMLDecodeError, too many digits
         if "integer string conversion" in str(exc):
             raise ValueError(f"vehicle file {where} holds an integer of more than 4300 digits") from None
-        raise ValueError(short(f"vehicle file {where} is not valid {suffix[1:].upper()}: {exc}", MESSAGE_LIMIT)) \
-            from None
+        raise ValueError(
+            short(f"vehicle file {where} is not valid {suffix[1:].upper()}: {exc}", MESSAGE_LIMIT)
+        ) from None
     if not isinstance(data, dict):
         raise ValueError(f"vehicle file {where} must hold a table of parameter names and values")
     return data

@@ -148,12 +148,18 @@ def test_dip_is_none_without_two_peaks_in_the_window():
 
 @pytest.mark.parametrize(
     ("x", "y", "window", "message"),
-    [([0, 1, 2], [1, 2], (0, 2), "equal length"), ([0, 2, 1], [1, 2, 1], (0, 2), "increasing"),
-     ([0, 1, 2], [1, -2, 1], (0, 2), "> 0"), ([0, 1, 2], [1, 2, 1], (2, 0), "lo < hi")],
+    [
+        ([0, 1, 2], [1, 2], (0, 2), "equal length"),
+        ([0, 2, 1], [1, 2, 1], (0, 2), "increasing"),
+        ([0, 1, 2], [1, -2, 1], (0, 2), "> 0"),
+        ([0, 1, 2], [1, 2, 1], (2, 0), "lo < hi"),
+    ],
 )
 def test_dip_refuses_malformed_curves(x, y, window, message):
     with pytest.raises(ValueError, match=message):
         dip_between_peaks(x, y, *window)
+
+
 # --- track_minima: minima followed across a parameter -------------------------------------------------------------
 
 

@@ -173,8 +173,10 @@ def test_too_coarse_a_grid_is_refused():
 
 def test_an_undamped_vehicle_is_refused_for_the_comfort_index():
     undamped = V.replace(
-        bending_damping_ratio=0.0, secondary_vertical_damping=0.0,
-        secondary_longitudinal_damping=0.0, primary_vertical_damping=0.0,
+        bending_damping_ratio=0.0,
+        secondary_vertical_damping=0.0,
+        secondary_longitudinal_damping=0.0,
+        primary_vertical_damping=0.0,
     )
     with pytest.raises(ValueError, match="mode 'carbody bounce' .* is undamped .* the comfort index is unbounded"):
         rr.comfort_index(undamped, 100.0)

@@ -25,7 +25,6 @@ def _close_figures():
     plt.close("all")
 
 
-
 # -- Table 2 --------------------------------------------------------------------------------------------------------
 def test_table_2_lists_the_five_classes_of_the_paper_in_order():
     # Table 2 of the paper (EN 12299 / UIC 513), typed from the paper
@@ -104,8 +103,17 @@ def test_weighting_constants_table_shows_the_low_pass_quality_factor_in_use():
     lit = dict(zip(*(fc.weighting_constants_columns(PAPER_LITERAL_WB)[k] for k in ("field", "value")), strict=True))
     assert std["q_lowpass"] == std["q1"] == 0.71 and lit["q_lowpass"] == 0.63
     assert {k: v for k, v in std.items() if k != "q_lowpass"} == {
-        "f1": 0.4, "q1": 0.71, "f2": 100.0, "f3": 16.0, "f4": 16.0, "q2": 0.63, "f5": 2.5, "q3": 0.8,
-        "f6": 4.0, "q4": 0.8, "k": 0.4,
+        "f1": 0.4,
+        "q1": 0.71,
+        "f2": 100.0,
+        "f3": 16.0,
+        "f4": 16.0,
+        "q2": 0.63,
+        "f5": 2.5,
+        "q3": 0.8,
+        "f6": 4.0,
+        "q4": 0.8,
+        "k": 0.4,
     }  # EN 12299:2009 Annex A
 
 

@@ -89,8 +89,10 @@ def test_figs07_08_hold_the_filtering_velocities_at_the_vehicles_resonance_frequ
 
 def test_figs07_08_draw_the_texts_bounds_only_for_the_vehicle_of_table_1():
     value = {e.id: e.value for e in rr.paper.published_values()}
-    assert F.fig07_data(V).bounds[28] == ((value["v_bogie_rigid_max"], "pitch"),
-                                          (value["v_bogie_bending_second"], "bending"))
+    assert F.fig07_data(V).bounds[28] == (
+        (value["v_bogie_rigid_max"], "pitch"),
+        (value["v_bogie_bending_second"], "bending"),
+    )
     assert [b for b, _ in F.fig08_data(V).bounds[30]] == [value[f"v_eq30_{n}"] for n in ("bounce", "pitch", "bending")]
     assert F.fig07_data(STIFF).bounds == {28: (), 29: ()}
     assert F.fig08_data(STIFF).bounds == {30: (), 31: ()}

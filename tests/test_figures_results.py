@@ -121,8 +121,11 @@ def test_fig10_is_cut_at_the_papers_frequencies_for_table_1_and_at_the_vehicles_
 def test_fig10_minima_of_the_bounce_curve_at_c_sit_on_eqs_28_and_30():
     d = fr.fig10_data(V, speeds_kmh=np.linspace(20.0, 250.0, 11501))
     rows = fr.fig10_minima(d)
-    bounce = [(e, x) for c, e, x in zip(rows["curve"], rows["equation"], rows["distance_kmh"], strict=True)
-              if c == "C, 1.17 Hz"]
+    bounce = [
+        (e, x)
+        for c, e, x in zip(rows["curve"], rows["equation"], rows["distance_kmh"], strict=True)
+        if c == "C, 1.17 Hz"
+    ]
     assert len(bounce) == 5
     assert all(e in (28, 30) and abs(x) < 0.2 for e, x in bounce)
     assert {len(v) for v in rows.values()} == {len(rows["curve"])}
@@ -154,8 +157,9 @@ def test_plot_fig10_has_three_rows_of_labelled_axes():
 
 
 def test_fig11_vehicles_have_the_bending_stiffness_of_eq9_and_their_coupled_mode_near_it():
-    d = fr.fig11_data(V, bending_hz=[7.0, 10.0], f_hz=np.linspace(6.0, 11.0, 501),
-                      speeds_kmh=np.linspace(120.0, 250.0, 2601))
+    d = fr.fig11_data(
+        V, bending_hz=[7.0, 10.0], f_hz=np.linspace(6.0, 11.0, 501), speeds_kmh=np.linspace(120.0, 250.0, 2601)
+    )
     t = fr.bending_frequency_table(d)
     for fb, ei, coupled in zip(t["bending_hz"], t["ei_Nm2"], t["coupled_bending_hz"], strict=True):
         assert ei == pytest.approx(rr.bending_stiffness_for(V, fb))
@@ -201,9 +205,11 @@ def _synthetic12(n_mv, speeds):
 
 def test_comfort_spread_of_hand_made_curves():
     speeds = [20.0, 50.0, 80.0, 100.0, 200.0]
-    n_mv = [[1.0, 1.0, 1.0, 1.0, 2.0],  # C
-            [1.2, 1.1, 1.0, 1.5, 1.0],  # B1
-            [1.0, 1.0, 1.0, 1.2, 2.5]]  # B2
+    n_mv = [
+        [1.0, 1.0, 1.0, 1.0, 2.0],  # C
+        [1.2, 1.1, 1.0, 1.5, 1.0],  # B1
+        [1.0, 1.0, 1.0, 1.2, 2.5],
+    ]  # B2
     s = fr.comfort_spread(_synthetic12(n_mv, speeds), split_kmh=80.0, from_kmh=30.0)
     assert s["abs_low"] == pytest.approx(0.2)
     assert (s["abs_high"], s["v_abs_high"]) == (pytest.approx(1.5), 200.0)

@@ -29,8 +29,9 @@ def test_standard_summary_ratio_factorises_into_scatter_band_and_gaussian_factor
     n_mv, n_mvz = sweep.n_mv(), sweep.n_mvz()
     assert s["ratio_mean"] == pytest.approx(float((n_mv / n_mvz[..., None]).mean()))
     # N_MV / N_MVZ = (a_P95 / sigma) (sigma / sigma_paper) / 1.645 holds case by case; check it on the means loosely
-    assert s["ratio_mean"] == pytest.approx(s["p95_over_sigma_mean"] * s["band_factor_mean"] / s["gauss_factor"],
-                                            rel=0.05)
+    assert s["ratio_mean"] == pytest.approx(
+        s["p95_over_sigma_mean"] * s["band_factor_mean"] / s["gauss_factor"], rel=0.05
+    )
     assert 0 <= s["n_classes_differ"] <= s["n_cases"] == 6
 
 
@@ -63,8 +64,9 @@ def test_plots_return_labelled_figures(sweep):
         ft.plot_rms_distribution(sweep, 250.0, "B2"),
         ft.plot_index_comparison(ft.index_comparison_data(V, [50.0, 100.0, 150.0])),
         ft.plot_psd_map(maps.psd_map(V, [50.0, 100.0, 150.0], [1.0, 2.0, 8.0]), maps.filtering_lines(V, 5)),
-        ft.plot_comfort_bending_map(maps.comfort_bending_map(V, np.arange(50.0, 80.1, 5.0), [7.5, 8.5]),
-                                    maps.filtering_lines(V, 5)),
+        ft.plot_comfort_bending_map(
+            maps.comfort_bending_map(V, np.arange(50.0, 80.1, 5.0), [7.5, 8.5]), maps.filtering_lines(V, 5)
+        ),
     ]
     for fig in figs:
         assert isinstance(fig, Figure)

@@ -79,6 +79,8 @@ def test_bad_filtering_input_is_refused(f_hz, n_max, message):
 def test_filtering_input_of_the_wrong_type_is_a_type_error(f_hz, n_max, message):
     with pytest.raises(TypeError, match=message):
         rr.filtering_velocities(V, f_hz, n_max)
+
+
 def test_wheelset_phase_is_omega_times_the_delay_of_each_wheelset():
     # closed form of eq. (1): wheelset j at d_j = +-a_c +- a_b meets a bump d_j / V seconds before the centre
     f, speed_kmh = 1.53, 120.0
@@ -131,9 +133,12 @@ def test_plane_inputs_match_the_cosine_and_sine_products_of_the_derivation():
     wc, wb = (2 * np.pi * f * a / (speeds / 3.6) for a in (V.a_c, V.a_b))
     z = plane_inputs(V, f, speeds)
     expected = {
-        "front bogie bounce": np.cos(wb), "front bogie pitch": np.sin(wb),
-        "symmetrical bounce": np.cos(wc) * np.cos(wb), "antisymmetrical bounce": np.sin(wc) * np.cos(wb),
-        "antisymmetrical pitch": np.cos(wc) * np.sin(wb), "symmetrical pitch": np.sin(wc) * np.sin(wb),
+        "front bogie bounce": np.cos(wb),
+        "front bogie pitch": np.sin(wb),
+        "symmetrical bounce": np.cos(wc) * np.cos(wb),
+        "antisymmetrical bounce": np.sin(wc) * np.cos(wb),
+        "antisymmetrical pitch": np.cos(wc) * np.sin(wb),
+        "symmetrical pitch": np.sin(wc) * np.sin(wb),
     }
     for name, value in expected.items():
         np.testing.assert_allclose(np.abs(z[name]), np.abs(value), atol=1e-13, err_msg=name)

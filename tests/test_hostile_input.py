@@ -28,14 +28,17 @@ def _deep(n):
 
 # name -> (file name, content or a callable making the path, a phrase of the expected message)
 HOSTILE = {
-    "huge": ("huge.json", lambda p: p.write_text("{" + ",".join(f'"k{i}": 1' for i in range(120_000)) + "}"),
-             "byte limit"),
+    "huge": (
+        "huge.json",
+        lambda p: p.write_text("{" + ",".join(f'"k{i}": 1' for i in range(120_000)) + "}"),
+        "byte limit",
+    ),
     "huge toml": ("huge.toml", lambda p: p.write_bytes(b"# " + b"x" * (MAX_FILE_BYTES + 10)), "byte limit"),
     "deep json": ("deep.json", _deep(100_000), "nested too deeply"),
     "deep toml": ("deep.toml", "a = " + _deep(100_000), "nested too deeply"),
     "deep toml tables": ("deept.toml", "a = " + "{b = " * 100_000 + "1" + "}" * 100_000, "nested too deeply"),
     "binary": ("bin.json", lambda p: p.write_bytes(bytes(range(256)) * 8), "not UTF-8"),
-    "non-utf8": ("latin1.toml", lambda p: p.write_bytes(b'carbody_mass = 34000.0 # caf\xe9'), "not UTF-8"),
+    "non-utf8": ("latin1.toml", lambda p: p.write_bytes(b"carbody_mass = 34000.0 # caf\xe9"), "not UTF-8"),
     "401-digit integer": ("int.json", '{"carbody_mass": 1' + "0" * 400 + "}", "carbody_mass"),
     "401-digit integer toml": ("int.toml", "carbody_mass = 1" + "0" * 400, "too large"),
     "5001-digit integer": ("int5k.toml", "carbody_mass = 1" + "0" * 5000, "more than 4300 digits"),
@@ -44,8 +47,11 @@ HOSTILE = {
     "FIFO": ("fifo.json", lambda p: os.mkfifo(p), "not a regular file"),
     "1e200 m carbody": ("long.toml", "carbody_length = 1e200", "key 'carbody_length'"),
     "1e-323 kg carbody": ("light.toml", "carbody_mass = 1e-323", "key 'carbody_mass'"),
-    "wheelsets off the carbody": ("off.toml", "carbody_wheelbase = 41.0\nbogie_wheelbase = 4.0",
-                                  "beyond the carbody ends"),
+    "wheelsets off the carbody": (
+        "off.toml",
+        "carbody_wheelbase = 41.0\nbogie_wheelbase = 4.0",
+        "beyond the carbody ends",
+    ),
     "NaN": ("nan.json", '{"bogie_mass": NaN}', "bogie_mass must be finite"),
     "string value": ("str.toml", 'bogie_mass = "heavy"', "bogie_mass must be a real number"),
     "table value": ("tab.toml", "[bogie_mass]\nx = 1", "bogie_mass must be a real number"),
@@ -186,8 +192,9 @@ def test_output_to_a_closed_pipe_ends_quietly():
     done = subprocess.run(["bash", "-c", f"{command} | head -c 10"], capture_output=True, text=True, timeout=120)
     assert done.stdout == '{\n  "frequ' and done.stderr == "", done.stderr[-2000:]
     # a reader that is gone before the first byte is written: the write fails for certain, status 128 + SIGPIPE
-    done = subprocess.run(["bash", "-c", f"{command} | true; exit ${{PIPESTATUS[0]}}"], capture_output=True,
-                          text=True, timeout=120)
+    done = subprocess.run(
+        ["bash", "-c", f"{command} | true; exit ${{PIPESTATUS[0]}}"], capture_output=True, text=True, timeout=120
+    )
     assert done.returncode == 141 and done.stderr == "", done.stderr[-2000:]
 
 

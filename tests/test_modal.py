@@ -8,8 +8,13 @@ import railride as rr
 
 V = rr.PAPER_VEHICLE
 EXPECTED_NAMES = {
-    "carbody bounce", "carbody pitch", "carbody bending",
-    "bogie bounce, in phase", "bogie bounce, anti-phase", "bogie pitch, in phase", "bogie pitch, anti-phase",
+    "carbody bounce",
+    "carbody pitch",
+    "carbody bending",
+    "bogie bounce, in phase",
+    "bogie bounce, anti-phase",
+    "bogie pitch, in phase",
+    "bogie pitch, anti-phase",
 }
 
 
@@ -20,8 +25,10 @@ def test_seven_modes_with_one_name_each():
 
 def test_undamped_frequencies_equal_the_generalised_eigenvalues_of_k_and_m():
     undamped = V.replace(
-        bending_damping_ratio=0.0, secondary_vertical_damping=0.0,
-        secondary_longitudinal_damping=0.0, primary_vertical_damping=0.0,
+        bending_damping_ratio=0.0,
+        secondary_vertical_damping=0.0,
+        secondary_longitudinal_damping=0.0,
+        primary_vertical_damping=0.0,
     )
     s = rr.system_matrices(undamped)
     reference = np.sqrt(eigh(s.K, s.M, eigvals_only=True)) / (2 * np.pi)
@@ -60,8 +67,12 @@ def test_overdamped_single_body_gives_the_closed_form_frequency_and_damping():
     # Lock the bogies to the track and stiffen the carbody: its bounce on soft, heavily damped secondary
     # springs is an SDOF with omega_n^2 = k/m and zeta = c / (2 sqrt(k m)) > 1, read from two real eigenvalues.
     v = V.replace(
-        primary_vertical_stiffness=1e9, secondary_vertical_stiffness=2e4, secondary_vertical_damping=1e5,
-        secondary_longitudinal_stiffness=0.0, secondary_longitudinal_damping=0.0, bending_stiffness=1e12,
+        primary_vertical_stiffness=1e9,
+        secondary_vertical_stiffness=2e4,
+        secondary_vertical_damping=1e5,
+        secondary_longitudinal_stiffness=0.0,
+        secondary_longitudinal_damping=0.0,
+        bending_stiffness=1e12,
     )
     bounce = next(m for m in rr.modes(v) if m.name == "carbody bounce")
     k, c, m = 2 * v.secondary_vertical_stiffness, 2 * v.secondary_vertical_damping, v.carbody_mass

@@ -22,8 +22,10 @@ def _potential(v, p, zw):
     slope2 = th_c + rr.mode_slope(v, l2) * t_c
     energy = 0.5 * k_mc * t_c**2
     energy += 0.5 * v.secondary_vertical_stiffness * ((w1 - z_b1) ** 2 + (w2 - z_b2) ** 2)
-    energy += 0.5 * v.secondary_longitudinal_stiffness * (
-        (v.h_carbody * slope1 + v.h_bogie * th_b1) ** 2 + (v.h_carbody * slope2 + v.h_bogie * th_b2) ** 2
+    energy += (
+        0.5
+        * v.secondary_longitudinal_stiffness
+        * ((v.h_carbody * slope1 + v.h_bogie * th_b1) ** 2 + (v.h_carbody * slope2 + v.h_bogie * th_b2) ** 2)
     )
     k = v.primary_vertical_stiffness
     energy += 0.5 * k * ((z_b1 + v.a_b * th_b1 - zw[0]) ** 2 + (z_b1 - v.a_b * th_b1 - zw[1]) ** 2)

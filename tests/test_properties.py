@@ -44,8 +44,11 @@ def accepted_vehicles(draw, damped: bool = False):
         else:
             values[name] = draw(st.just(0.0) | UNIT.map(lambda u, hi=hi: _log_between(u, 1e-4 * hi, hi)))
     if damped:
-        carried = {"secondary_vertical": values["carbody_mass"] / 2, "secondary_longitudinal": values["bogie_mass"],
-                   "primary_vertical": values["bogie_mass"] / 2}
+        carried = {
+            "secondary_vertical": values["carbody_mass"] / 2,
+            "secondary_longitudinal": values["bogie_mass"],
+            "primary_vertical": values["bogie_mass"] / 2,
+        }
         for spring, mass in carried.items():
             zeta = _log_between(draw(UNIT), 0.05, 0.5)
             c = 2 * zeta * math.sqrt(values[f"{spring}_stiffness"] * mass)

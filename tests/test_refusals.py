@@ -41,8 +41,9 @@ def test_acceleration_psd_of_a_vehicle_is_refused_saying_what_to_pass(paper_vehi
 
 def test_rms_acceleration_takes_a_vehicle_and_agrees_with_a_fine_uniform_transfer(paper_vehicle):
     fine = rr.point_transfer(paper_vehicle, np.linspace(0.5, 20.0, 3901))  # 0.005 Hz
-    np.testing.assert_allclose(rr.rms_acceleration(paper_vehicle, [60.0, 250.0]),
-                               rr.rms_acceleration(fine, [60.0, 250.0]), rtol=1e-3)
+    np.testing.assert_allclose(
+        rr.rms_acceleration(paper_vehicle, [60.0, 250.0]), rr.rms_acceleration(fine, [60.0, 250.0]), rtol=1e-3
+    )
 
 
 @pytest.mark.parametrize(
@@ -100,8 +101,10 @@ def test_a_bad_frequency_grid_is_refused_with_the_documented_error(paper_vehicle
 
 def test_a_solve_exactly_at_an_undamped_resonance_is_refused_as_ill_conditioned(paper_vehicle):
     undamped = paper_vehicle.replace(
-        bending_damping_ratio=0.0, secondary_vertical_damping=0.0,
-        secondary_longitudinal_damping=0.0, primary_vertical_damping=0.0,
+        bending_damping_ratio=0.0,
+        secondary_vertical_damping=0.0,
+        secondary_longitudinal_damping=0.0,
+        primary_vertical_damping=0.0,
     )
     bounce = rr.natural_frequencies(undamped)["carbody bounce"]
     with pytest.raises(ValueError, match=r"ill-conditioned at .* Hz .*mode 'carbody bounce' .* is undamped"):

@@ -25,8 +25,11 @@ def test_sweep_at_the_base_value_reproduces_the_base_vehicle():
 
 @pytest.mark.parametrize(
     ("field", "values", "error"),
-    [("no_such_field", [1.0], ValueError), ("bending_damping_ratio", [], ValueError),
-     ("bending_damping_ratio", [-0.1], ValueError)],
+    [
+        ("no_such_field", [1.0], ValueError),
+        ("bending_damping_ratio", [], ValueError),
+        ("bending_damping_ratio", [-0.1], ValueError),
+    ],
 )
 def test_sweep_refuses_bad_input(field, values, error):
     with pytest.raises(error):

@@ -108,8 +108,13 @@ def test_wab_is_above_90_percent_of_its_maximum_only_inside_the_4_to_16_hz_the_p
 
 @pytest.mark.parametrize(
     ("kwargs", "message"),
-    [({"fraction": 1.2}, "fraction"), ({"fraction": 0.0}, "fraction"), ({"f_range_hz": (20.0, 400.0)}, "interior"),
-     ({"f_range_hz": (5.0, 1.0)}, "lower edge < upper edge"), ({"f_range_hz": (6.0, 12.0)}, "one band")],
+    [
+        ({"fraction": 1.2}, "fraction"),
+        ({"fraction": 0.0}, "fraction"),
+        ({"f_range_hz": (20.0, 400.0)}, "interior"),
+        ({"f_range_hz": (5.0, 1.0)}, "lower edge < upper edge"),
+        ({"f_range_hz": (6.0, 12.0)}, "one band"),
+    ],
 )
 def test_gain_peak_refuses_what_it_cannot_answer(kwargs, message):
     with pytest.raises(ValueError, match=message):

@@ -155,7 +155,6 @@ def markdown_table(columns: Mapping[str, ArrayLike]) -> str:
     head = "| " + " | ".join(cols) + " |"
     rule = "|" + "|".join("---" for _ in cols) + "|"
     rows = [
-        "| " + " | ".join(_cell(x).replace("|", "\\|") for x in row) + " |"
-        for row in zip(*cols.values(), strict=True)
+        "| " + " | ".join(_cell(x).replace("|", "\\|") for x in row) + " |" for row in zip(*cols.values(), strict=True)
     ]
     return "\n".join([head, rule, *rows]) + "\n"

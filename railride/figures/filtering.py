@@ -164,8 +164,10 @@ def fig04_data(vehicle: Vehicle, f_hz: float | None = None) -> BogiePlaneData:
     """
     vehicle = checked_vehicle("vehicle", vehicle)
     f = resonance_frequencies(vehicle)["bounce"] if f_hz is None else f_hz
-    speeds = {"a": float(filtering_family(vehicle, f, 29).speed_kmh[0]),
-              "b": float(filtering_family(vehicle, f, 28).speed_kmh[0])}
+    speeds = {
+        "a": float(filtering_family(vehicle, f, 29).speed_kmh[0]),
+        "b": float(filtering_family(vehicle, f, 28).speed_kmh[0]),
+    }
     left = {"a": "front bogie bounce", "b": "front bogie pitch"}  # the motion each panel keeps
     wheel_x = np.array(vehicle.wheelset_offsets[:2]) - vehicle.a_c
     x = np.linspace(-2 * vehicle.a_b, 2 * vehicle.a_b, 400)
@@ -701,8 +703,16 @@ def mark_families(ax, families: Sequence[FilterFamily], low: float, high: float)
     """
     for row, fam in enumerate(families):
         inside = fam.speed_kmh[(fam.speed_kmh >= low) & (fam.speed_kmh <= high)]
-        ax.plot(inside, np.full(inside.size, 0.97 - 0.05 * row), "|", ms=7, mew=1.3, color=_EQ_COLOR[fam.equation],
-                transform=ax.get_xaxis_transform(), label=f"eq. ({fam.equation})")
+        ax.plot(
+            inside,
+            np.full(inside.size, 0.97 - 0.05 * row),
+            "|",
+            ms=7,
+            mew=1.3,
+            color=_EQ_COLOR[fam.equation],
+            transform=ax.get_xaxis_transform(),
+            label=f"eq. ({fam.equation})",
+        )
         if fam.equation in (30, 31):
             for speed in inside:
                 ax.axvline(speed, color=_EQ_COLOR[fam.equation], lw=0.5, alpha=0.35, ls="--" if row == 2 else ":")

@@ -188,26 +188,47 @@ def _damper(ax, p0, p1, width=0.24):
     t = (p1 - p0) / length
     nrm = np.array([-t[1], t[0]]) * width / 2
     a, b, piston = (p0 + f * length * t for f in (0.3, 0.72, 0.52))
-    segments = ((p0, a), (a + nrm, a - nrm), (a + nrm, b + nrm), (a - nrm, b - nrm),
-                (piston + 0.75 * nrm, piston - 0.75 * nrm), (piston, p1))
+    segments = (
+        (p0, a),
+        (a + nrm, a - nrm),
+        (a + nrm, b + nrm),
+        (a - nrm, b - nrm),
+        (piston + 0.75 * nrm, piston - 0.75 * nrm),
+        (piston, p1),
+    )
     for q0, q1 in segments:
         ax.plot([q0[0], q1[0]], [q0[1], q1[1]], color=_INK, lw=0.8)
 
 
 def _dimension(ax, p0, p1, label, offset=(0.0, 0.0)):
     """Dimension line with arrow heads at both ends and its label."""
-    ax.annotate("", xy=p1, xytext=p0, arrowprops=dict(arrowstyle="<|-|>", lw=0.6, color="0.3", shrinkA=0,
-                                                       shrinkB=0, mutation_scale=6))
+    ax.annotate(
+        "",
+        xy=p1,
+        xytext=p0,
+        arrowprops=dict(arrowstyle="<|-|>", lw=0.6, color="0.3", shrinkA=0, shrinkB=0, mutation_scale=6),
+    )
     mid = (np.asarray(p0, float) + np.asarray(p1, float)) / 2 + np.asarray(offset)
     ax.text(*mid, label, ha="center", va="center", fontsize=_FS, color="0.1", bbox=dict(fc="white", ec="none", pad=0.3))
 
 
 def _up_arrow(ax, x, y0, y1, label, color, side=1, label_y=None):
     """A coordinate or input counted positive upwards, labelled right (side=1) or left (side=-1)."""
-    ax.annotate("", xy=(x, y1), xytext=(x, y0),
-                arrowprops=dict(arrowstyle="-|>", lw=1.0, color=color, shrinkA=0, shrinkB=0, mutation_scale=8))
-    ax.text(x + 0.2 * side, y1 if label_y is None else label_y, label, ha="left" if side > 0 else "right",
-            va="top" if label_y is None else "center", fontsize=_FS + 1, color=color)
+    ax.annotate(
+        "",
+        xy=(x, y1),
+        xytext=(x, y0),
+        arrowprops=dict(arrowstyle="-|>", lw=1.0, color=color, shrinkA=0, shrinkB=0, mutation_scale=8),
+    )
+    ax.text(
+        x + 0.2 * side,
+        y1 if label_y is None else label_y,
+        label,
+        ha="left" if side > 0 else "right",
+        va="top" if label_y is None else "center",
+        fontsize=_FS + 1,
+        color=color,
+    )
 
 
 def _pitch_arrow(ax, x, y, label, r=0.7):
@@ -216,8 +237,12 @@ def _pitch_arrow(ax, x, y, label, r=0.7):
 
     ax.add_patch(Arc((x, y), 2 * r, 2 * r / _ASPECT, theta1=-50, theta2=55, color=_COORD, lw=1.0))
     tip = np.array([x + r * np.cos(np.radians(55)), y + r / _ASPECT * np.sin(np.radians(55))])
-    ax.annotate("", xy=tip + [-0.25, 0.04], xytext=tip,
-                arrowprops=dict(arrowstyle="-|>", lw=1.0, color=_COORD, shrinkA=0, shrinkB=0, mutation_scale=7))
+    ax.annotate(
+        "",
+        xy=tip + [-0.25, 0.04],
+        xytext=tip,
+        arrowprops=dict(arrowstyle="-|>", lw=1.0, color=_COORD, shrinkA=0, shrinkB=0, mutation_scale=7),
+    )
     ax.text(x + r + 0.15, y, label, ha="left", va="center", fontsize=_FS + 1, color=_COORD)
 
 
@@ -325,8 +350,12 @@ def plot_fig01(data: Fig01Data):
     _dimension(ax, (xd, y_b), (xd, y_s), "$h_b$", offset=(0.55, 0))
 
     # direction of travel
-    ax.annotate("", xy=(L + 2.2, y_c), xytext=(L + 0.3, y_c),
-                arrowprops=dict(arrowstyle="-|>", lw=1.0, color=_INK, mutation_scale=9))
+    ax.annotate(
+        "",
+        xy=(L + 2.2, y_c),
+        xytext=(L + 0.3, y_c),
+        arrowprops=dict(arrowstyle="-|>", lw=1.0, color=_INK, mutation_scale=9),
+    )
     ax.text(L + 1.25, y_c + 0.1, "$V$", ha="center", va="bottom", fontsize=_FS + 1)
     return fig
 
@@ -348,10 +377,20 @@ _TABLE1 = {
     "h_bogie": ("h_b", "secondary suspension plane to bogie centre of gravity", 1.0, "m", ""),
     "secondary_vertical_stiffness": ("2k_zc", "secondary vertical stiffness", 1e6, "MN/m", "per bogie, both sides"),
     "secondary_vertical_damping": ("2c_zc", "secondary vertical damping", 1e3, "kN·s/m", "per bogie, both sides"),
-    "secondary_longitudinal_stiffness": ("2k_xc", "secondary longitudinal stiffness", 1e6, "MN/m",
-                                         "per bogie, both sides"),
-    "secondary_longitudinal_damping": ("2c_xc", "secondary longitudinal damping", 1e3, "kN·s/m",
-                                       "per bogie, both sides"),
+    "secondary_longitudinal_stiffness": (
+        "2k_xc",
+        "secondary longitudinal stiffness",
+        1e6,
+        "MN/m",
+        "per bogie, both sides",
+    ),
+    "secondary_longitudinal_damping": (
+        "2c_xc",
+        "secondary longitudinal damping",
+        1e3,
+        "kN·s/m",
+        "per bogie, both sides",
+    ),
     "primary_vertical_stiffness": ("2k_zb", "primary vertical stiffness", 1e6, "MN/m", "per wheelset, both sides"),
     "primary_vertical_damping": ("2c_zb", "primary vertical damping", 1e3, "kN·s/m", "per wheelset, both sides"),
 }

@@ -109,7 +109,6 @@ def _resonances(vehicle: Vehicle, freq: Mapping[str, float] | None) -> dict[str,
 # --------------------------------------------------------------------------- Fig. 9
 
 
-
 def _node(grid: NDArray[np.float64], value: float, name: str, unit: str) -> int:
     """Index of the sample of ``grid`` nearest ``value``, refused (``ValueError``) beyond half a grid step from it."""
     j = int(np.argmin(np.abs(grid - value)))
@@ -128,6 +127,7 @@ def _choice(options: Sequence[str], value: str, name: str) -> int:
     if value not in options:
         raise ValueError(f"{name} must be one of {', '.join(map(repr, options))}; got {value!r}")
     return list(options).index(value)
+
 
 @dataclass(frozen=True)
 class Fig09Data:
@@ -531,6 +531,7 @@ def outer_phase_rate(vehicle: Vehicle, f_hz: float, speed_kmh: float) -> float:
     d = float(np.max(np.abs(v.wheelset_offsets)))
     return float(omega * d / speed_ms(speed_kmh) ** 2 * speed_ms(1.0))
 
+
 CURVES_FIG10 = (("C", "bounce"), ("B1", "pitch"), ("B2", "pitch"), ("C", "bending"))
 """The curves of Fig. 10: (point, resonance), each mode at the point where it matters most."""
 
@@ -714,8 +715,13 @@ def plot_fig10(data: Fig10Data):
         mark_families(axis, data.families[mode], lo, hi)
         for point, m in CURVES_FIG10:
             if m == mode:
-                axis.semilogy(data.speed_kmh, data.curve(point, mode), color=POINT_COLORS[point], lw=1.5,
-                              label=f"PSD at {data.label(point, mode)}")
+                axis.semilogy(
+                    data.speed_kmh,
+                    data.curve(point, mode),
+                    color=POINT_COLORS[point],
+                    lw=1.5,
+                    label=f"PSD at {data.label(point, mode)}",
+                )
         axis.set_title(f"({tag}) {mode} frequency {data.resonances_hz[mode]:.3g} Hz")
         axis.set_ylabel("PSD ((m/s²)²/(rad/s))")
         bottom, top = axis.get_ylim()
@@ -746,17 +752,28 @@ def fig10_minima(data: Fig10Data, *, min_prominence: float = 0.3) -> dict[str, l
     >>> [(c, e, n) for c, e, n in zip(rows["curve"], rows["equation"], rows["n"]) if c.endswith("1.17 Hz")]
     [('C, 1.17 Hz', 30, 0)]
     """
-    names = ("curve", "point", "mode", "minimum_kmh", "equation", "n", "predicted_kmh", "distance_kmh",
-             "depth_decades")
+    names = ("curve", "point", "mode", "minimum_kmh", "equation", "n", "predicted_kmh", "distance_kmh", "depth_decades")
     cols: dict[str, list] = {k: [] for k in names}
     for point, mode in CURVES_FIG10:
         minima = local_minima(data.speed_kmh, data.curve(point, mode), min_prominence=min_prominence)
         if len(minima) == 0:
             continue
-        for m, depth in zip(match_filtering_velocities(minima.x, data.families[mode]), minima.prominence,
-                            strict=True):
-            for k, val in zip(names, (data.label(point, mode), point, mode, m.speed_kmh, m.equation, m.n,
-                                      m.predicted_kmh, m.distance_kmh, float(depth)), strict=True):
+        for m, depth in zip(match_filtering_velocities(minima.x, data.families[mode]), minima.prominence, strict=True):
+            for k, val in zip(
+                names,
+                (
+                    data.label(point, mode),
+                    point,
+                    mode,
+                    m.speed_kmh,
+                    m.equation,
+                    m.n,
+                    m.predicted_kmh,
+                    m.distance_kmh,
+                    float(depth),
+                ),
+                strict=True,
+            ):
                 cols[k].append(val)
     return cols
 
@@ -867,8 +884,9 @@ def fig11_data(
     sp = float(_speeds("spectrum_speed_kmh", spectrum_speed_kmh)[0])
     vehicles = tuple(v.with_bending_frequency(float(x)) for x in fb)
     spectrum = np.stack([acceleration_psd(point_transfer(vb, f), sp, track) for vb in vehicles])
-    at = np.stack([acceleration_psd(point_transfer(vb, [x]), s, track)[:, 0, 0] for vb, x in zip(vehicles, fb,
-                                                                                                   strict=True)])
+    at = np.stack(
+        [acceleration_psd(point_transfer(vb, [x]), s, track)[:, 0, 0] for vb, x in zip(vehicles, fb, strict=True)]
+    )
     return Fig11Data(fb, vehicles, np.asarray(f, dtype=float), sp, spectrum, np.asarray(s, dtype=float), at, track)
 
 
@@ -1151,7 +1169,10 @@ def comfort_spread(data: Fig12Data, *, split_kmh: float = 80.0, from_kmh: float 
 
 
 def comfort_minima(
-    speed_kmh: Sequence[float], n_mv: NDArray[np.float64], families: Sequence[FilterFamily], *,
+    speed_kmh: Sequence[float],
+    n_mv: NDArray[np.float64],
+    families: Sequence[FilterFamily],
+    *,
     min_prominence: float = 0.001,
 ) -> dict[str, list]:
     """Local minima of N_MVZ against speed at C, B1, B2 and the nearest filtering velocity among ``families``.
@@ -1186,8 +1207,11 @@ def comfort_minima(
         if len(minima) == 0:
             continue
         for m, depth in zip(match_filtering_velocities(minima.x, families), minima.prominence, strict=True):
-            for name, val in zip(names, (point, m.speed_kmh, float(depth), m.equation, m.n, m.f_hz,
-                                         m.predicted_kmh, m.distance_kmh), strict=True):
+            for name, val in zip(
+                names,
+                (point, m.speed_kmh, float(depth), m.equation, m.n, m.f_hz, m.predicted_kmh, m.distance_kmh),
+                strict=True,
+            ):
                 cols[name].append(val)
     return cols
 
@@ -1350,9 +1374,7 @@ def fig13_data(
     for i, x in enumerate(fb):
         c = comfort_index(point_transfer(v.with_bending_frequency(float(x)), grid), s, track)
         n_mv[i] = [np.atleast_1d(getattr(c, p)) for p in POINTS]
-    lines = {
-        eq: np.array([filtering_family(v, float(x), eq, 8).speed_kmh for x in fb]) for eq in (30, 31)
-    }
+    lines = {eq: np.array([filtering_family(v, float(x), eq, 8).speed_kmh for x in fb]) for eq in (30, 31)}
     cuts = tuple(float(x) for x in _speeds("cut_speeds_kmh", cut_speeds_kmh))
     return Fig13Data(fb, np.asarray(s, dtype=float), n_mv, cuts, lines, track)
 
@@ -1427,8 +1449,14 @@ def plot_nmv_minima(data: Fig13Data):
             ax.plot(line, data.bending_hz, ls, color="0.55", lw=0.9, label=f"eq. ({equation})" if n == 0 else None)
     for k, point in enumerate(POINTS):
         for i, (fb, m) in enumerate(zip(data.bending_hz, data.minima(point), strict=True)):
-            ax.scatter(m.x, np.full(len(m), fb) + 0.025 * (k - 1), s=8 + 150 * m.prominence,
-                       color=POINT_COLORS[point], zorder=3, label=f"minimum at {point}" if i == 0 else None)
+            ax.scatter(
+                m.x,
+                np.full(len(m), fb) + 0.025 * (k - 1),
+                s=8 + 150 * m.prominence,
+                color=POINT_COLORS[point],
+                zorder=3,
+                label=f"minimum at {point}" if i == 0 else None,
+            )
     ax.set_xlim(data.speed_kmh[0], data.speed_kmh[-1])
     ax.set_ylim(data.bending_hz[0] - 0.1, data.bending_hz[-1] + 0.1)
     ax.set_xlabel("speed (km/h)")
@@ -1492,16 +1520,43 @@ def minima_chain_columns(chains: Mapping[str, Sequence[MinimaChain]], rigid: Seq
     >>> cols["rate"], cols["equation"], cols["n"]
     ([0.0], [28], [0])
     """
-    names = ("point", "fc_first_hz", "fc_last_hz", "speed_first_kmh", "speed_last_kmh", "speed_mean_kmh", "rate",
-             "equation", "n", "f_hz", "predicted_kmh", "distance_kmh")
+    names = (
+        "point",
+        "fc_first_hz",
+        "fc_last_hz",
+        "speed_first_kmh",
+        "speed_last_kmh",
+        "speed_mean_kmh",
+        "rate",
+        "equation",
+        "n",
+        "f_hz",
+        "predicted_kmh",
+        "distance_kmh",
+    )
     cols: dict[str, list] = {k: [] for k in names}
     for point, point_chains in chains.items():
         for ch in point_chains:
             mean = float(ch.x.mean())
             (m,) = match_filtering_velocities([mean], rigid)
-            for name, val in zip(names, (point, float(ch.parameter[0]), float(ch.parameter[-1]), float(ch.x[0]),
-                                         float(ch.x[-1]), mean, round(ch.rate, 2), m.equation, m.n, m.f_hz,
-                                         m.predicted_kmh, m.distance_kmh), strict=True):
+            for name, val in zip(
+                names,
+                (
+                    point,
+                    float(ch.parameter[0]),
+                    float(ch.parameter[-1]),
+                    float(ch.x[0]),
+                    float(ch.x[-1]),
+                    mean,
+                    round(ch.rate, 2),
+                    m.equation,
+                    m.n,
+                    m.f_hz,
+                    m.predicted_kmh,
+                    m.distance_kmh,
+                ),
+                strict=True,
+            ):
                 cols[name].append(val)
     return cols
 

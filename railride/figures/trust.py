@@ -377,8 +377,15 @@ def plot_psd_map(data: PsdMap, lines: tuple[FilteringLines, ...], *, equations=(
     f_range = (float(data.f_hz[0]), float(data.f_hz[-1]))
     mesh = None
     for k, point in enumerate(rr.POINTS):
-        mesh = ax[k].pcolormesh(data.speed_kmh, data.f_hz, np.clip(data.psd[k].T, top * 10**-decades, None),
-                                norm=normer, cmap="viridis", shading="nearest", rasterized=True)
+        mesh = ax[k].pcolormesh(
+            data.speed_kmh,
+            data.f_hz,
+            np.clip(data.psd[k].T, top * 10**-decades, None),
+            norm=normer,
+            cmap="viridis",
+            shading="nearest",
+            rasterized=True,
+        )
         _overlay_lines(ax[k], lines, equations, f_range, v_range, transpose=True)
         ax[k].set_xlim(*v_range)
         ax[k].set_ylim(*f_range)
@@ -440,8 +447,9 @@ def plot_comfort_bending_map(
         values = data.n_mv / uniform_filter1d(data.n_mv, size, axis=-1, mode="nearest")
         label = f"$N_{{MVZ}}$ / its {trend_kmh:g}-km/h running mean (–)"
     for k, point in enumerate(rr.POINTS):
-        mesh = ax[k].pcolormesh(data.speed_kmh, data.bending_hz, values[k], cmap="magma", shading="nearest",
-                                rasterized=True)
+        mesh = ax[k].pcolormesh(
+            data.speed_kmh, data.bending_hz, values[k], cmap="magma", shading="nearest", rasterized=True
+        )
         _overlay_lines(ax[k], lines, equations, f_range, v_range, transpose=True)
         ax[k].set_xlim(*v_range)
         ax[k].set_ylim(*f_range)
@@ -517,8 +525,9 @@ def standard_summary(data: StandardSweep, vehicle: rr.Vehicle, track: str = "low
     p95 = n_mv / 6.0
     sigma_paper = n_mvz / (6.0 * norm.ppf(0.95))
     ratio = n_mv / n_mvz[..., None]
-    stats = window_statistics(rr.point_transfer(vehicle, _sigma_grid(std.band_hz)), data.speed_kmh, track,
-                              band_hz=std.band_hz)
+    stats = window_statistics(
+        rr.point_transfer(vehicle, _sigma_grid(std.band_hz)), data.speed_kmh, track, band_hz=std.band_hz
+    )
     like = rms / sigma[..., None]
     classes_differ = sum(
         rr.comfort_category(float(a)) != rr.comfort_category(float(b))
@@ -691,9 +700,17 @@ def match_claims_data(vehicle: rr.Vehicle, track: str = "low", *, n_draws: int =
             return
         v = velocities_in_range(vehicle, freqs, margin_kmh=window)
         t = match_test(minima, v, window, n_draws=n_draws, seed=seed)
-        for name, value in (("claim", claim), ("window_kmh", window), ("m", t.m), ("k", t.k), ("rate", t.rate),
-                            ("expected", t.expected), ("p_binomial", t.p_binomial),
-                            ("p_resampled", t.p_resampled), ("p_distance", t.p_distance)):
+        for name, value in (
+            ("claim", claim),
+            ("window_kmh", window),
+            ("m", t.m),
+            ("k", t.k),
+            ("rate", t.rate),
+            ("expected", t.expected),
+            ("p_binomial", t.p_binomial),
+            ("p_resampled", t.p_resampled),
+            ("p_distance", t.p_distance),
+        ):
             rows[name].append(value)
 
     for label, k, fi in (("bounce", 0, 0), ("pitch", 1, 1), ("pitch", 2, 1), ("bending", 0, 2)):
@@ -756,9 +773,14 @@ class Sensitivity250:
         >>> Sensitivity250(["base"], [1.9], [1.8], [2.0]).columns()["class at B2 (Table 2)"]
         ['medium']
         """
-        return {"case": self.case, "C": [round(x, 3) for x in self.C], "B1": [round(x, 3) for x in self.B1],
-                "B2": [round(x, 3) for x in self.B2], "ranking": self.ranking(),
-                "class at B2 (Table 2)": [rr.comfort_category(x) for x in self.B2]}
+        return {
+            "case": self.case,
+            "C": [round(x, 3) for x in self.C],
+            "B1": [round(x, 3) for x in self.B1],
+            "B2": [round(x, 3) for x in self.B2],
+            "ranking": self.ranking(),
+            "class at B2 (Table 2)": [rr.comfort_category(x) for x in self.B2],
+        }
 
 
 def sensitivity_250_data(vehicle: rr.Vehicle, track: str = "low", speed_kmh: float = 250.0) -> Sensitivity250:
@@ -798,19 +820,35 @@ def sensitivity_250_data(vehicle: rr.Vehicle, track: str = "low", speed_kmh: flo
     grid = rr.comfort_grid()
     cases: list[tuple[str, rr.ComfortIndex]] = []
     tr = rr.point_transfer(vehicle, grid)
-    cases.append((f"base ({100 * vehicle.bending_damping_ratio:g} % bending damping, Q_3 = 0.8)",
-                  rr.comfort_index(tr, speed_kmh, track)))
+    cases.append(
+        (
+            f"base ({100 * vehicle.bending_damping_ratio:g} % bending damping, Q_3 = 0.8)",
+            rr.comfort_index(tr, speed_kmh, track),
+        )
+    )
     for zeta in (0.0, 0.01, 0.03, 0.05):
         if abs(zeta - vehicle.bending_damping_ratio) > 1e-12:
-            cases.append((f"bending damping {100 * zeta:g} %",
-                          rr.comfort_index(vehicle.replace(bending_damping_ratio=zeta), speed_kmh, track)))
+            cases.append(
+                (
+                    f"bending damping {100 * zeta:g} %",
+                    rr.comfort_index(vehicle.replace(bending_damping_ratio=zeta), speed_kmh, track),
+                )
+            )
     c = rr.EN12299_WB
     q3 = replace(c, q3=c.q2)
     cases.append((f"W_b: Q_3 = {c.q2:g} at f_5", rr.comfort_index(tr, speed_kmh, track, weighting=q3)))
-    cases.append((f"W_a: Q = {PAPER_LITERAL_WB.lowpass_q:g} on the {c.f2:g} Hz low-pass (literal eq. 20)",
-                  rr.comfort_index(tr, speed_kmh, track, weighting=PAPER_LITERAL_WB)))
+    cases.append(
+        (
+            f"W_a: Q = {PAPER_LITERAL_WB.lowpass_q:g} on the {c.f2:g} Hz low-pass (literal eq. 20)",
+            rr.comfort_index(tr, speed_kmh, track, weighting=PAPER_LITERAL_WB),
+        )
+    )
     cases.append(("running backwards", rr.comfort_index(tr.reversed(), speed_kmh, track)))
     for dv in (-10.0, -5.0, 5.0, 10.0):
         cases.append((f"speed {speed_kmh + dv:g} km/h", rr.comfort_index(tr, speed_kmh + dv, track)))
-    return Sensitivity250([name for name, _ in cases], [float(ci.C) for _, ci in cases],
-                          [float(ci.B1) for _, ci in cases], [float(ci.B2) for _, ci in cases])
+    return Sensitivity250(
+        [name for name, _ in cases],
+        [float(ci.C) for _, ci in cases],
+        [float(ci.B1) for _, ci in cases],
+        [float(ci.B2) for _, ci in cases],
+    )
