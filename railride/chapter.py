@@ -20,10 +20,13 @@ from typing import Any
 import numpy as np
 
 from railride.paper import NOT_APPLICABLE, Comparison, assert_reproduced, published_values, reproduce
-from railride.plotting import apply_house_style
 from railride.vehicle import PAPER_VEHICLE, Vehicle, checked_vehicle, vehicle_from_file
 
 __all__ = [
+    "say",
+    "show",
+    "claims_table",
+    "claims_notes",
     "setup",
     "chapter_vehicle",
     "is_paper_vehicle",
@@ -35,27 +38,165 @@ __all__ = [
 ]
 
 
-def setup() -> None:
-    """Apply the book's plotting style and show every table cell in full (no "..." truncation).
+def say(text: str) -> Any:
+    """Prose with computed numbers, shown as the output of the cell that computes them (Markdown).
 
-    Sets matplotlib's rcParams (:func:`railride.plotting.apply_house_style`) and
-    pandas' display options for the rest of the session; a chapter calls it once.
+    The chapters print every number a reader sees where it is computed: a cell
+    ends with ``chapter.say(f"...")`` and its output is the sentence, rendered as
+    Markdown in the HTML book and in JupyterLab alike (bold, lists, ``$math$``;
+    no MyST roles, which only the book's Markdown cells understand). Format the
+    numbers with :mod:`railride.formatting`, at the precision they mean.
+
+    Parameters
+    ----------
+    text : str
+        Markdown; surrounding blank lines and the common indentation are removed.
+
+    Returns
+    -------
+    IPython.display.Markdown
+
+    Raises
+    ------
+    TypeError
+        If ``text`` is not a string.
+    ValueError
+        If ``text`` is empty, or holds a MyST role or directive (it would show raw in JupyterLab).
 
     Examples
     --------
-    Inside the two context managers the settings are undone afterwards:
+    >>> say("The bounce frequency is **1.17 Hz**.").data
+    'The bounce frequency is **1.17 Hz**.'
+    """
+    import re
+    import textwrap
 
-    >>> import matplotlib as mpl
+    from IPython.display import Markdown
+
+    if not isinstance(text, str):
+        raise TypeError(f"say() takes Markdown text, got {type(text).__name__}")
+    body = textwrap.dedent(text).strip()
+    if not body:
+        raise ValueError("say() needs some text")
+    if re.search(r"\{[a-z:-]+\}`|```\{", body):
+        raise ValueError(f"say() text holds a MyST role or directive, which JupyterLab shows raw: {body[:60]!r}")
+    return Markdown(body)
+
+
+def show(fig: Any) -> None:
+    """Display a matplotlib figure once, in the cell that makes it, and release it.
+
+    Parameters
+    ----------
+    fig : matplotlib.figure.Figure
+
+    Raises
+    ------
+    TypeError
+        If ``fig`` is not a matplotlib figure.
+
+    Examples
+    --------
+    >>> import matplotlib.pyplot as plt
+    >>> show(plt.figure())  # doctest: +SKIP
+    """
+    import matplotlib.pyplot as plt
+    from IPython.display import display
+    from matplotlib.figure import Figure
+
+    if not isinstance(fig, Figure):
+        raise TypeError(f"show() takes a matplotlib Figure, got {type(fig).__name__}")
+    display(fig)
+    plt.close(fig)
+
+
+def claims_table(verdicts: Any, *, where: bool = False) -> Any:
+    """The verdicts on some claims as a table for the book: the claim, the paper's value, ours and the verdict.
+
+    Parameters
+    ----------
+    verdicts : iterable of railride.claims.Verdict
+        From :func:`railride.claims.evaluate`.
+    where : bool
+        Add a column saying where in the paper each claim stands.
+
+    Returns
+    -------
+    IPython.display.HTML
+        A table without an index column (see :func:`html_table`).
+
+    Raises
+    ------
+    ValueError
+        If there are no verdicts.
+
+    Examples
+    --------
+    >>> from railride import claims
+    >>> t = claims_table(claims.evaluate(ids=["f-bounce"]))
+    >>> "<td>1.175 Hz</td>" in t.data
+    True
+    """
+    vs = list(verdicts)
+    if not vs:
+        raise ValueError("claims_table needs at least one verdict")
+    columns: dict[str, list[str]] = {"claim": [v.claim.statement for v in vs]}
+    if where:
+        columns["where in the paper"] = [v.claim.where for v in vs]
+    columns |= {
+        "paper": [v.paper for v in vs],
+        "ours": [v.ours for v in vs],
+        "verdict": [v.text for v in vs],
+    }
+    return html_table(columns)
+
+
+def claims_notes(verdicts: Any) -> Any:
+    """The recorded notes and modelling assumptions behind some verdicts, as a Markdown list (empty if none).
+
+    Parameters
+    ----------
+    verdicts : iterable of railride.claims.Verdict
+
+    Returns
+    -------
+    IPython.display.Markdown
+        One item per claim with a note (for the paper's vehicle), then one per modelling assumption.
+
+    Examples
+    --------
+    >>> from railride import claims
+    >>> print(claims_notes(claims.evaluate(ids=["v-eq30-pitch"])).data)
+    - *Eq. (30) at the pitch frequency does not exceed 65 km/h, its largest velocity set aside*: ...
+    """
+    from IPython.display import Markdown
+
+    vs = list(verdicts)
+    lines = [f"- *{v.claim.statement}*: {v.note}" for v in vs if v.note]
+    assumed: dict[str, list[str]] = {}
+    for v in vs:
+        if v.claim.assumes:
+            assumed.setdefault(v.claim.assumes, []).append(v.claim.statement)
+    lines += [f"- Assumed, not in the paper: {a} (for {len(s)} of these claims)." for a, s in assumed.items()]
+    return Markdown("\n".join(lines) if lines else "No notes.")
+
+
+def setup() -> None:
+    """Show every table cell in full (no "..." truncation) in the chapters that still print DataFrames.
+
+    Transitional: the figures keep their style in a context (:func:`railride.plotting.styled`), so nothing
+    else is set.
+
+    Examples
+    --------
     >>> import pandas as pd
-    >>> with mpl.rc_context(), pd.option_context("display.max_colwidth", 50, "display.max_columns", 20,
-    ...                                          "display.width", 80):
+    >>> with pd.option_context("display.max_colwidth", 50):
     ...     setup()
-    ...     pd.get_option("display.max_colwidth") is None, mpl.rcParams["axes.grid"]
-    (True, True)
+    ...     pd.get_option("display.max_colwidth") is None
+    True
     """
     import pandas as pd
 
-    apply_house_style()
     pd.set_option("display.max_colwidth", None)
     pd.set_option("display.max_columns", None)
     pd.set_option("display.width", 200)

@@ -75,6 +75,8 @@ def significant(value: float, digits: int = 6) -> float:
 def sig(value: float, digits: int = 3) -> str:
     """``value`` with ``digits`` significant digits, as ``format(value, ".{digits}g")`` but never ``-0``.
 
+    A power of ten is written short: ``4.93e9``, not ``4.93e+09``.
+
     Parameters
     ----------
     value : float
@@ -93,10 +95,14 @@ def sig(value: float, digits: int = 3) -> str:
 
     Examples
     --------
-    >>> sig(1.9205633148067043), sig(365.08, 3), sig(-1e-17, 2), sig(4.93e9, 3)
-    ('1.92', '365', '-1e-17', '4.93e+09')
+    >>> sig(1.9205633148067043), sig(365.08, 3), sig(-1e-17, 2), sig(4.93e9, 3), sig(2.5e-5, 2)
+    ('1.92', '365', '-1e-17', '4.93e9', '2.5e-5')
     """
-    return f"{significant(value, digits):.{_digits('digits', digits, 1, 15)}g}"
+    text = f"{significant(value, digits):.{_digits('digits', digits, 1, 15)}g}"
+    if "e" in text:
+        mantissa, exponent = text.split("e")
+        text = f"{mantissa}e{int(exponent)}"
+    return text
 
 
 def fixed(value: float, decimals: int = 2, *, zero: float = 0.0) -> str:

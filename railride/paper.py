@@ -25,6 +25,7 @@ from railride.modal import natural_frequencies
 from railride.vehicle import PAPER_VEHICLE, Vehicle, checked_vehicle
 
 __all__ = [
+    "is_paper_vehicle",
     "ERRATA",
     "NOT_APPLICABLE",
     "Erratum",
@@ -68,6 +69,32 @@ FREQUENCIES_HZ = {"bounce": 1.17, "pitch": 1.53, "bending": 8.0}
 """The resonance frequencies at which the paper evaluates eqs. (28)–(31) (Figs. 7–8)."""
 
 
+def is_paper_vehicle(vehicle: Vehicle) -> bool:
+    """Whether ``vehicle`` is the paper's: every field equal to that of :data:`~railride.PAPER_VEHICLE`.
+
+    The paper's numbers are results for this vehicle only; for any other a comparison with them does not apply.
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+
+    Returns
+    -------
+    bool
+
+    Raises
+    ------
+    TypeError
+        If ``vehicle`` is not a :class:`~railride.Vehicle`.
+
+    Examples
+    --------
+    >>> is_paper_vehicle(PAPER_VEHICLE), is_paper_vehicle(PAPER_VEHICLE.replace(carbody_mass=40e3))
+    (True, False)
+    """
+    return checked_vehicle("vehicle", vehicle) == PAPER_VEHICLE
+
+
 def resonance_frequencies(vehicle: Vehicle) -> dict[str, float]:
     """The carbody resonance frequencies a chapter evaluates filtering and PSD cuts at [Hz].
 
@@ -98,8 +125,7 @@ def resonance_frequencies(vehicle: Vehicle) -> dict[str, float]:
     >>> round(resonance_frequencies(PAPER_VEHICLE.with_bending_frequency(10.0))["bending"], 2)
     10.08
     """
-    checked_vehicle("vehicle", vehicle)
-    if vehicle == PAPER_VEHICLE:
+    if is_paper_vehicle(vehicle):
         return dict(FREQUENCIES_HZ)
     fn = natural_frequencies(vehicle)
     return {name: float(fn[f"carbody {name}"]) for name in ("bounce", "pitch", "bending")}

@@ -13,6 +13,7 @@ import railride as rr  # noqa: E402
 from railride.figures import PAPER_FIGURES  # noqa: E402
 from railride.figures import comfort as fc  # noqa: E402
 from railride.paper import PAPER_ITEMS  # noqa: E402
+from railride.plotting import WIDTH_IN  # noqa: E402
 from railride.weighting import PAPER_LITERAL_WB  # noqa: E402
 
 V = rr.PAPER_VEHICLE
@@ -81,7 +82,7 @@ def test_plots_have_the_expected_labelled_axes():
     assert fig2.axes[1].get_xlabel() == "frequency f (Hz)" and fig2.axes[0].get_xscale() == "log"
     fig3 = fc.plot_fig03(fc.fig03_data(V))
     assert len(fig3.axes) == 1 and fig3.axes[0].get_ylabel() and fig3.axes[0].get_legend() is not None
-    assert tuple(fig2.get_size_inches()) == (7, 5.6) and tuple(fig3.get_size_inches()) == (7, 3.6)
+    assert fig2.get_size_inches()[0] == WIDTH_IN and fig3.get_size_inches()[0] == WIDTH_IN
 
 
 @pytest.mark.parametrize("fn", [fc.fig02_data, fc.fig03_data, fc.reference_points_columns, fc.weighted_psd_data])
@@ -209,7 +210,7 @@ def test_weighted_psd_plot_has_one_labelled_row_per_point():
     fig = fc.plot_weighted_psd(d)
     assert [ax.get_title() for ax in fig.axes] == ["point C", "point B1", "point B2"]
     assert all(ax.get_ylabel() for ax in fig.axes) and fig.axes[-1].get_xlabel() == "frequency f (Hz)"
-    assert tuple(fig.get_size_inches()) == (7, 7.5)
+    assert fig.get_size_inches()[0] == WIDTH_IN
     cols = d.columns()
     assert len({np.size(v) for v in cols.values()}) == 1 and "weighted_psd_B2_m2s4_per_rads" in cols
 

@@ -12,6 +12,7 @@ import railride as rr  # noqa: E402
 from railride.figures import PAPER_FIGURES  # noqa: E402
 from railride.figures import model as fm  # noqa: E402
 from railride.figures.base import write_csv  # noqa: E402
+from railride.plotting import WIDTH_IN  # noqa: E402
 
 V = rr.PAPER_VEHICLE
 STIFF = V.with_bending_frequency(10.0)
@@ -51,7 +52,7 @@ def test_fig01_columns_are_equal_length_and_write_as_csv(tmp_path):
 
 def test_plot_fig01_is_one_drawing_at_text_width():
     fig = fm.plot_fig01(fm.fig01_data(V))
-    assert fig.get_size_inches()[0] == pytest.approx(7.0)
+    assert fig.get_size_inches()[0] == pytest.approx(WIDTH_IN)
     assert len(fig.axes) == 1 and not fig.axes[0].axison
     plt.close(fig)
 
@@ -131,7 +132,7 @@ def test_plots_return_figures_with_labelled_axes():
         for ax in fig.axes:
             assert ax.get_ylabel()
         assert fig.axes[-1].get_xlabel()
-        assert fig.get_size_inches()[0] == pytest.approx(7.0)
+        assert fig.get_size_inches()[0] == pytest.approx(WIDTH_IN)
         plt.close(fig)
 
 

@@ -27,7 +27,7 @@ from railride.comfort import (
     comfort_index,
 )
 from railride.figures.base import PaperFigure
-from railride.plotting import POINT_COLORS, paper_figure
+from railride.plotting import POINT_COLORS, paper_figure, styled
 from railride.response import POINTS, acceleration_psd, band_weights, point_transfer
 from railride.vehicle import Vehicle, checked_vehicle
 from railride.weighting import (
@@ -168,12 +168,15 @@ def _mark(ax, f0: float, label: str, y: float) -> None:
     ax.text(f0 * 1.08, y, label, color="0.3", fontsize=9)
 
 
-def plot_fig02(data: Fig02Data):
+@styled
+def plot_fig02(data: Fig02Data, *, ax=None):
     """Fig. 2: ``|W_a|`` (top) and ``|W_b|`` (bottom) on a logarithmic frequency axis, corners marked.
 
     Parameters
     ----------
     data : Fig02Data
+    ax : Axes or sequence of Axes, optional
+        Draw into these, as many as the figure has panels, instead of a new figure.
 
     Returns
     -------
@@ -188,7 +191,7 @@ def plot_fig02(data: Fig02Data):
     2
     """
     c = data.weighting
-    fig, (ax_a, ax_b) = paper_figure(2, 2, 1, figsize=(7, 5.6), sharex=True, sharey=True)
+    fig, (ax_a, ax_b) = paper_figure(2, 2, 1, height_in=4.8, ax=ax, sharex=True, sharey=True)
     ax_a.semilogx(data.f_hz, data.gain_a, color="k")
     ax_b.semilogx(data.f_hz, data.gain_b, color="k")
     top = 1.12
@@ -302,12 +305,15 @@ def fig03_data(
     return Fig03Data(f, weighting_gain(f, "ab", weighting), peak, weighting)
 
 
-def plot_fig03(data: Fig03Data):
+@styled
+def plot_fig03(data: Fig03Data, *, ax=None):
     """Fig. 3: ``|W_ab|`` on a logarithmic frequency axis, its most sensitive band shaded, 4 and 16 Hz marked.
 
     Parameters
     ----------
     data : Fig03Data
+    ax : Axes or sequence of Axes, optional
+        Draw into these, as many as the figure has panels, instead of a new figure.
 
     Returns
     -------
@@ -320,7 +326,7 @@ def plot_fig03(data: Fig03Data):
     >>> fig.axes[0].get_xlabel()
     'frequency f (Hz)'
     """
-    fig, ax = paper_figure(3, figsize=(7, 3.6))
+    fig, ax = paper_figure(3, height_in=3.1, ax=ax)
     ax.semilogx(data.f_hz, data.gain_ab, color="k", label="$W_{ab} = W_a W_b$")
     lo, hi = data.peak.band_hz
     ax.axvspan(lo, hi, color="#d68910", alpha=0.18, label=f"gain above {100 * data.peak.fraction:.0f} % of its maximum")
@@ -885,12 +891,15 @@ def weighted_psd_data(
     return WeightedPsdData(f, psd, weighting_gain(f, "ab", weighting) ** 2, in_band, float(speed_kmh), track)
 
 
-def plot_weighted_psd(data: WeightedPsdData):
+@styled
+def plot_weighted_psd(data: WeightedPsdData, *, ax=None):
     """The weighted PSD figure: one row per point, unweighted PSD light, weighted PSD over the band dark.
 
     Parameters
     ----------
     data : WeightedPsdData
+    ax : Axes or sequence of Axes, optional
+        Draw into these, as many as the figure has panels, instead of a new figure.
 
     Returns
     -------
@@ -904,7 +913,7 @@ def plot_weighted_psd(data: WeightedPsdData):
     >>> [ax.get_title() for ax in fig.axes]
     ['point C', 'point B1', 'point B2']
     """
-    fig, axes = paper_figure("weightedpsd", 3, 1, figsize=(7, 7.5), sharex=True, sharey=True)
+    fig, axes = paper_figure("weightedpsd", 3, 1, height_in=6.4, ax=ax, sharex=True, sharey=True)
     weighted = data.weighted
     for k, (ax, p) in enumerate(zip(axes, POINTS, strict=True)):
         inside = data.in_band[k]

@@ -29,7 +29,7 @@ from railride.geometric import (
     wheelset_phases,
 )
 from railride.paper import PAPER_ITEMS, published_values, resonance_frequencies
-from railride.plotting import paper_figure
+from railride.plotting import paper_figure, styled
 from railride.vehicle import PAPER_VEHICLE, Vehicle, checked_vehicle
 
 __all__ = [
@@ -208,13 +208,16 @@ def _circle(center, radius, style, alpha):
     return plt.Circle(center, radius, fill=False, ls=style, color=_WHEEL, alpha=alpha)
 
 
-def plot_fig04(data: BogiePlaneData):
+@styled
+def plot_fig04(data: BogiePlaneData, *, ax=None):
     """Fig. 4: (a) the plane only bounces (wheelbase one wavelength), (b) it only pitches (half a wavelength).
 
     Parameters
     ----------
     data : BogiePlaneData
         From :func:`fig04_data`.
+    ax : Axes or sequence of Axes, optional
+        Draw into these, as many as the figure has panels, instead of a new figure.
 
     Returns
     -------
@@ -226,7 +229,7 @@ def plot_fig04(data: BogiePlaneData):
     >>> [ax.get_title()[:10] for ax in fig.axes]
     ['(a) bounce', '(b) pitch:']
     """
-    fig, ax = paper_figure(4, 2, 1, figsize=(7.0, 4.6))
+    fig, ax = paper_figure(4, 2, 1, height_in=3.9, ax=ax)
     lam = data.wavelength_m
     _draw_bogie(ax[0], data, "a", f"(a) bounce: $\\lambda$ = {lam['a']:.2f} m = $2a_b$")
     _draw_bogie(ax[1], data, "b", f"(b) pitch: $\\lambda$ = {lam['b']:.2f} m = $4a_b$")
@@ -368,20 +371,23 @@ def _draw_vehicle(ax, data: PlaneSketchData, pattern, title: str) -> None:
     ax.grid(False)
 
 
-def _plot_planes(number: int, data: PlaneSketchData):
-    fig, ax = paper_figure(number, 2, 1, figsize=(7.0, 4.4))
+def _plot_planes(number: int, data: PlaneSketchData, ax=None):
+    fig, ax = paper_figure(number, 2, 1, height_in=3.8, ax=ax)
     for axis, label, (sym, pattern) in zip(ax, "ab", data.patterns.items(), strict=True):
         _draw_vehicle(axis, data, pattern, f"({label}) {sym} {data.kind}")
     return fig
 
 
-def plot_fig05(data: PlaneSketchData):
+@styled
+def plot_fig05(data: PlaneSketchData, *, ax=None):
     """Fig. 5: (a) symmetrical and (b) antisymmetrical bounce of the bogie planes, two instants.
 
     Parameters
     ----------
     data : PlaneSketchData
         From :func:`fig05_data`.
+    ax : Axes or sequence of Axes, optional
+        Draw into these, as many as the figure has panels, instead of a new figure.
 
     Returns
     -------
@@ -392,16 +398,19 @@ def plot_fig05(data: PlaneSketchData):
     >>> [ax.get_title() for ax in plot_fig05(fig05_data(PAPER_VEHICLE)).axes]
     ['(a) symmetrical bounce', '(b) antisymmetrical bounce']
     """
-    return _plot_planes(5, data)
+    return _plot_planes(5, data, ax)
 
 
-def plot_fig06(data: PlaneSketchData):
+@styled
+def plot_fig06(data: PlaneSketchData, *, ax=None):
     """Fig. 6: (a) symmetrical and (b) antisymmetrical pitch of the bogie planes, two instants.
 
     Parameters
     ----------
     data : PlaneSketchData
         From :func:`fig06_data`.
+    ax : Axes or sequence of Axes, optional
+        Draw into these, as many as the figure has panels, instead of a new figure.
 
     Returns
     -------
@@ -412,7 +421,7 @@ def plot_fig06(data: PlaneSketchData):
     >>> [ax.get_title() for ax in plot_fig06(fig06_data(PAPER_VEHICLE)).axes]
     ['(a) symmetrical pitch', '(b) antisymmetrical pitch']
     """
-    return _plot_planes(6, data)
+    return _plot_planes(6, data, ax)
 
 
 # -- Figs. 7 and 8 --------------------------------------------------------------------------------------------------
@@ -586,8 +595,8 @@ def _velocity_panel(ax, data: FilteringVelocityData, equation: int) -> None:
     ax.set_xlim(-0.5, n_max + 2.0)
 
 
-def _plot_velocities(number: int, data: FilteringVelocityData):
-    fig, ax = paper_figure(number, 1, 2, figsize=(7.0, 3.6), sharey=True)
+def _plot_velocities(number: int, data: FilteringVelocityData, ax=None):
+    fig, ax = paper_figure(number, 1, 2, height_in=3.1, ax=ax, sharey=True)
     for axis, eq in zip(ax, data.equations, strict=True):
         _velocity_panel(axis, data, eq)
     ax[1].set_ylabel("")
@@ -596,13 +605,16 @@ def _plot_velocities(number: int, data: FilteringVelocityData):
     return fig
 
 
-def plot_fig07(data: FilteringVelocityData):
+@styled
+def plot_fig07(data: FilteringVelocityData, *, ax=None):
     """Fig. 7: eqs. (28) and (29) against ``n``, log speed axis; grey: 20–250 km/h; dotted: the text's bounds.
 
     Parameters
     ----------
     data : FilteringVelocityData
         From :func:`fig07_data`.
+    ax : Axes or sequence of Axes, optional
+        Draw into these, as many as the figure has panels, instead of a new figure.
 
     Returns
     -------
@@ -614,16 +626,19 @@ def plot_fig07(data: FilteringVelocityData):
     >>> [ax.get_title() for ax in fig.axes]
     ['(a) eq. (28): bounce', '(b) eq. (29): pitch']
     """
-    return _plot_velocities(7, data)
+    return _plot_velocities(7, data, ax)
 
 
-def plot_fig08(data: FilteringVelocityData):
+@styled
+def plot_fig08(data: FilteringVelocityData, *, ax=None):
     """Fig. 8: eqs. (30) and (31) against ``n``, log speed axis; grey: 20–250 km/h; dotted: the text's values.
 
     Parameters
     ----------
     data : FilteringVelocityData
         From :func:`fig08_data`.
+    ax : Axes or sequence of Axes, optional
+        Draw into these, as many as the figure has panels, instead of a new figure.
 
     Returns
     -------
@@ -635,7 +650,7 @@ def plot_fig08(data: FilteringVelocityData):
     >>> fig.axes[0].get_yscale()
     'log'
     """
-    return _plot_velocities(8, data)
+    return _plot_velocities(8, data, ax)
 
 
 # -- marks on a speed axis ------------------------------------------------------------------------------------------

@@ -21,7 +21,7 @@ from railride.beam import bending_stiffness_for, mode_shape
 from railride.figures.base import PaperFigure
 from railride.modal import modes
 from railride.model import output_vectors, point_output_vectors
-from railride.plotting import POINT_COLORS, paper_figure
+from railride.plotting import POINT_COLORS, paper_figure, styled
 from railride.track import OMEGA_C, OMEGA_R, TRACK_QUALITY, spatial_psd, track_psd
 from railride.vehicle import PAPER_VEHICLE, Vehicle, checked_vehicle
 
@@ -246,13 +246,16 @@ def _pitch_arrow(ax, x, y, label, r=0.7):
     ax.text(x + r + 0.15, y, label, ha="left", va="center", fontsize=_FS + 1, color=_COORD)
 
 
-def plot_fig01(data: Fig01Data):
+@styled
+def plot_fig01(data: Fig01Data, *, ax=None):
     """Draw the model of Fig. 1: horizontal positions to scale, the vertical direction schematic.
 
     Parameters
     ----------
     data : Fig01Data
         From :func:`fig01_data`.
+    ax : Axes or sequence of Axes, optional
+        Draw into these, as many as the figure has panels, instead of a new figure.
 
     Returns
     -------
@@ -263,7 +266,7 @@ def plot_fig01(data: Fig01Data):
     --------
     >>> fig = plot_fig01(fig01_data(PAPER_VEHICLE))
     >>> fig.get_size_inches().tolist()
-    [7.0, 3.4]
+    [6.0, 2.9]
     """
     from matplotlib.patches import Ellipse, Rectangle
 
@@ -278,7 +281,7 @@ def plot_fig01(data: Fig01Data):
     y_cb = (2.75, 3.25)  # carbody bottom and top
     y_c = sum(y_cb) / 2  # carbody medium fibre
 
-    fig, ax = paper_figure(1, figsize=(7.0, 3.4))
+    fig, ax = paper_figure(1, height_in=2.9, ax=ax)
     ax.set_aspect(_ASPECT)
     ax.axis("off")
     ax.set_xlim(-2.2, L + 2.4)
@@ -581,12 +584,15 @@ def mode_shapes_data(vehicle: Vehicle, n_points: int = 261) -> ModeShapesData:
     )
 
 
-def plot_mode_shapes(data: ModeShapesData):
+@styled
+def plot_mode_shapes(data: ModeShapesData, *, ax=None):
     """Three rows, one per carbody mode: ``w_c(x)`` with the reference points marked.
 
     Parameters
     ----------
     data : ModeShapesData
+    ax : Axes or sequence of Axes, optional
+        Draw into these, as many as the figure has panels, instead of a new figure.
 
     Returns
     -------
@@ -598,7 +604,7 @@ def plot_mode_shapes(data: ModeShapesData):
     >>> len(fig.axes), fig.axes[-1].get_xlabel()
     (3, 'position along the carbody from the rear end, x (m)')
     """
-    fig, axes = paper_figure("modeshapes", 3, 1, figsize=(7.0, 6.0), sharex=True)
+    fig, axes = paper_figure("modeshapes", 3, 1, height_in=5.1, ax=ax, sharex=True)
     for ax, name, f, w, wp in zip(
         axes, data.names, data.frequency_hz, data.deflection, data.point_deflection, strict=True
     ):
@@ -708,7 +714,8 @@ def track_psd_data(speeds_kmh: Sequence[float] = (100.0, 250.0), n_points: int =
     )
 
 
-def plot_track_psd(data: TrackPsdData):
+@styled
+def plot_track_psd(data: TrackPsdData, *, ax=None):
     """Two rows: (a) ``S(Omega)`` with the two cut-off wavenumbers, (b) ``G(omega)`` at each speed.
 
     Solid lines: low-quality track; dashed: high-quality track.
@@ -716,6 +723,8 @@ def plot_track_psd(data: TrackPsdData):
     Parameters
     ----------
     data : TrackPsdData
+    ax : Axes or sequence of Axes, optional
+        Draw into these, as many as the figure has panels, instead of a new figure.
 
     Returns
     -------
@@ -729,7 +738,7 @@ def plot_track_psd(data: TrackPsdData):
     """
     styles = {"low": "-", "high": "--"}
     colors = ("#1f5a99", "#c0392b", "#2e8b57", "#8e44ad")
-    fig, (ax_s, ax_g) = paper_figure("trackpsd", 2, 1, figsize=(7.0, 6.4))
+    fig, (ax_s, ax_g) = paper_figure("trackpsd", 2, 1, height_in=5.5, ax=ax)
     for track, s in data.spatial.items():
         ax_s.loglog(data.wavenumber_rad_per_m, s, ls=styles.get(track, ":"), color="k", label=f"{track} quality")
     for om, name in ((OMEGA_R, r"$\Omega_r$"), (OMEGA_C, r"$\Omega_c$")):

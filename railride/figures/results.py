@@ -24,7 +24,7 @@ from railride.figures.base import PaperFigure
 from railride.figures.filtering import mark_families
 from railride.geometric import FilterFamily, filtering_family, filtering_velocities
 from railride.paper import PAPER_ITEMS, published_values, resonance_frequencies
-from railride.plotting import POINT_COLORS, paper_figure
+from railride.plotting import POINT_COLORS, paper_figure, styled
 from railride.response import POINTS, PointTransfer, acceleration_psd, point_transfer
 from railride.vehicle import PAPER_VEHICLE, Vehicle, checked_vehicle
 
@@ -290,13 +290,16 @@ def fig09_data(
     return Fig09Data(np.asarray(f, dtype=float), s, psd, resonance_frequencies(v), track)
 
 
-def plot_fig09(data: Fig09Data):
+@styled
+def plot_fig09(data: Fig09Data, *, ax=None):
     """Fig. 9: the PSD at C, B1 and B2 (three rows, shared axes), one line per speed, resonances dotted.
 
     Parameters
     ----------
     data : Fig09Data
         From :func:`fig09_data`.
+    ax : Axes or sequence of Axes, optional
+        Draw into these, as many as the figure has panels, instead of a new figure.
 
     Returns
     -------
@@ -311,7 +314,7 @@ def plot_fig09(data: Fig09Data):
     [5, 5, 5]
     >>> plt.close(fig)
     """
-    fig, ax = paper_figure(9, 3, 1, figsize=(7.0, 8.0), sharex=True, sharey=True)
+    fig, ax = paper_figure(9, 3, 1, height_in=6.9, ax=ax, sharex=True, sharey=True)
     shades = plt.cm.viridis(np.linspace(0.0, 0.85, data.speed_kmh.size))
     for k, point in enumerate(POINTS):
         for j, speed in enumerate(data.speed_kmh):
@@ -688,13 +691,16 @@ def fig10_data(
     return Fig10Data(np.asarray(s, dtype=float), fr, acceleration_psd(tr, s, track), fams, tr, track, int(n_max))
 
 
-def plot_fig10(data: Fig10Data):
+@styled
+def plot_fig10(data: Fig10Data, *, ax=None):
     """Fig. 10: three rows (bounce at C, pitch at B1 and B2, bending at C) against speed, filtering ticks on top.
 
     Parameters
     ----------
     data : Fig10Data
         From :func:`fig10_data`.
+    ax : Axes or sequence of Axes, optional
+        Draw into these, as many as the figure has panels, instead of a new figure.
 
     Returns
     -------
@@ -709,7 +715,7 @@ def plot_fig10(data: Fig10Data):
     ['PSD at B1, 1.53 Hz', 'PSD at B2, 1.53 Hz']
     >>> plt.close(fig)
     """
-    fig, ax = paper_figure(10, 3, 1, figsize=(7.0, 8.5), sharex=True)
+    fig, ax = paper_figure(10, 3, 1, height_in=7.3, ax=ax, sharex=True)
     lo, hi = float(data.speed_kmh[0]), float(data.speed_kmh[-1])
     for axis, (tag, mode) in zip(ax, (("a", "bounce"), ("b", "pitch"), ("c", "bending")), strict=True):
         mark_families(axis, data.families[mode], lo, hi)
@@ -890,13 +896,16 @@ def fig11_data(
     return Fig11Data(fb, vehicles, np.asarray(f, dtype=float), sp, spectrum, np.asarray(s, dtype=float), at, track)
 
 
-def plot_fig11(data: Fig11Data):
+@styled
+def plot_fig11(data: Fig11Data, *, ax=None):
     """Fig. 11: (a) the spectrum at C near the bending peak; (b) the PSD at C at the bending frequency vs speed.
 
     Parameters
     ----------
     data : Fig11Data
         From :func:`fig11_data`.
+    ax : Axes or sequence of Axes, optional
+        Draw into these, as many as the figure has panels, instead of a new figure.
 
     Returns
     -------
@@ -913,7 +922,7 @@ def plot_fig11(data: Fig11Data):
     ['$f_c$ = 7 Hz', '$f_c$ = 10 Hz']
     >>> plt.close(fig)
     """
-    fig, ax = paper_figure(11, 2, 1, figsize=(7.0, 6.5))
+    fig, ax = paper_figure(11, 2, 1, height_in=5.6, ax=ax)
     shades = plt.cm.plasma(np.linspace(0.0, 0.8, data.bending_hz.size))
     for fb, spec, at, col in zip(data.bending_hz, data.spectrum, data.at_bending, shades, strict=True):
         ax[0].semilogy(data.f_hz, spec[0], color=col, label=f"$f_c$ = {fb:g} Hz")
@@ -1082,13 +1091,16 @@ def fig12_data(vehicle: Vehicle, *, track: str = "low", speeds_kmh: Sequence[flo
     return Fig12Data(np.asarray(s, dtype=float), n_mv, paper, tr, track)
 
 
-def plot_fig12(data: Fig12Data):
+@styled
+def plot_fig12(data: Fig12Data, *, ax=None):
     """Fig. 12: N_MVZ at C, B1, B2 against speed (the paper's values at 250 km/h as circles, Table 1 only).
 
     Parameters
     ----------
     data : Fig12Data
         From :func:`fig12_data`.
+    ax : Axes or sequence of Axes, optional
+        Draw into these, as many as the figure has panels, instead of a new figure.
 
     Returns
     -------
@@ -1101,7 +1113,7 @@ def plot_fig12(data: Fig12Data):
     ['point C', 'point B1', 'point B2', 'paper, 250 km/h']
     >>> plt.close(fig)
     """
-    fig, ax = paper_figure(12, figsize=(7.0, 3.8))
+    fig, ax = paper_figure(12, height_in=3.3, ax=ax)
     for k, point in enumerate(POINTS):
         ax.plot(data.speed_kmh, data.n_mv[k], color=POINT_COLORS[point], label=f"point {point}")
         if data.paper_250 is not None:
@@ -1379,13 +1391,16 @@ def fig13_data(
     return Fig13Data(fb, np.asarray(s, dtype=float), n_mv, cuts, lines, track)
 
 
-def plot_fig13(data: Fig13Data):
+@styled
+def plot_fig13(data: Fig13Data, *, ax=None):
     """Fig. 13: N_MVZ at C, B1, B2 (three rows) against the bending frequency, one line per speed.
 
     Parameters
     ----------
     data : Fig13Data
         From :func:`fig13_data`.
+    ax : Axes or sequence of Axes, optional
+        Draw into these, as many as the figure has panels, instead of a new figure.
 
     Returns
     -------
@@ -1402,7 +1417,7 @@ def plot_fig13(data: Fig13Data):
     ['150 km/h', '250 km/h']
     >>> plt.close(fig)
     """
-    fig, ax = paper_figure(13, 3, 1, figsize=(7.0, 7.5), sharex=True, sharey=True)
+    fig, ax = paper_figure(13, 3, 1, height_in=6.4, ax=ax, sharex=True, sharey=True)
     shades = plt.cm.viridis(np.linspace(0.0, 0.85, len(data.cut_speeds_kmh)))
     for j, speed in enumerate(data.cut_speeds_kmh):
         cut = data.cut(speed)
@@ -1416,7 +1431,8 @@ def plot_fig13(data: Fig13Data):
     return fig
 
 
-def plot_nmv_minima(data: Fig13Data):
+@styled
+def plot_nmv_minima(data: Fig13Data, *, ax=None):
     """The book's map of minima: every local minimum of N_MVZ against speed, per bending frequency and point,
     over the filtering velocities of eqs. (30)–(31) at the bending frequency.
 
@@ -1427,6 +1443,8 @@ def plot_nmv_minima(data: Fig13Data):
     ----------
     data : Fig13Data
         From :func:`fig13_data`, with at least three speeds.
+    ax : Axes or sequence of Axes, optional
+        Draw into these, as many as the figure has panels, instead of a new figure.
 
     Returns
     -------
@@ -1443,7 +1461,7 @@ def plot_nmv_minima(data: Fig13Data):
     ['eq. (30)', 'eq. (31)', 'minimum at C', 'minimum at B1', 'minimum at B2']
     >>> plt.close(fig)
     """
-    fig, ax = plt.subplots(layout="constrained", figsize=(7.0, 4.6))
+    fig, ax = paper_figure("nmv-minima", height_in=3.9, ax=ax)
     for equation, ls in ((30, "--"), (31, ":")):
         for n, line in enumerate(data.lines_kmh[equation].T):
             ax.plot(line, data.bending_hz, ls, color="0.55", lw=0.9, label=f"eq. ({equation})" if n == 0 else None)

@@ -15,7 +15,7 @@ from scipy.stats import norm
 
 import railride as rr
 from railride.maps import ComfortBendingMap, FilteringLines, PsdMap
-from railride.plotting import POINT_COLORS, paper_figure
+from railride.plotting import POINT_COLORS, paper_figure, styled
 from railride.sperling import sperling_index
 from railride.standard import StandardComfort, standard_comfort_index
 
@@ -151,13 +151,16 @@ def standard_sweep_data(
     return StandardSweep(speeds, std, rr.comfort_index(vehicle, speeds, track))
 
 
-def plot_standard_vs_gaussian(data: StandardSweep):
+@styled
+def plot_standard_vs_gaussian(data: StandardSweep, *, ax=None):
     """(a) N_MV by the standard method (band: realisations) and the paper's N_MVZ; (b) their ratio.
 
     Parameters
     ----------
     data : StandardSweep
         From :func:`standard_sweep_data`.
+    ax : Axes or sequence of Axes, optional
+        Draw into these, as many as the figure has panels, instead of a new figure.
 
     Returns
     -------
@@ -171,7 +174,7 @@ def plot_standard_vs_gaussian(data: StandardSweep):
     >>> len(ft.plot_standard_vs_gaussian(sw).axes)
     2
     """
-    fig, ax = paper_figure("trust-standard", 2, 1, figsize=(7.0, 7.0), sharex=True)
+    fig, ax = paper_figure("trust-standard", 2, 1, height_in=6.0, ax=ax, sharex=True)
     n_mv, n_mvz = data.n_mv(), data.n_mvz()
     v = data.speed_kmh
     for k, point in enumerate(rr.POINTS):
@@ -196,7 +199,8 @@ def plot_standard_vs_gaussian(data: StandardSweep):
     return fig
 
 
-def plot_rms_distribution(data: StandardSweep, speed_kmh: float, point: str = "C"):
+@styled
+def plot_rms_distribution(data: StandardSweep, speed_kmh: float, point: str = "C", *, ax=None):
     """Histogram of the 5-s rms values over sigma at one speed (all realisations), with the two 95 % levels.
 
     Parameters
@@ -207,6 +211,8 @@ def plot_rms_distribution(data: StandardSweep, speed_kmh: float, point: str = "C
         The speed shown (the nearest of the sweep) [km/h].
     point : {"C", "B1", "B2"}
         The point shown.
+    ax : Axes or sequence of Axes, optional
+        Draw into these, as many as the figure has panels, instead of a new figure.
 
     Returns
     -------
@@ -223,7 +229,7 @@ def plot_rms_distribution(data: StandardSweep, speed_kmh: float, point: str = "C
     i = int(np.argmin(np.abs(data.speed_kmh - speed_kmh)))
     k = rr.POINTS.index(point)
     x = data.standard.rms_5s[i, :, k, :].ravel() / data.standard.sigma[i, k]
-    fig, ax = paper_figure("trust-rms5", figsize=(7.0, 3.6))
+    fig, ax = paper_figure("trust-rms5", height_in=3.1, ax=ax)
     ax.hist(x, bins=30, color=POINT_COLORS[point], alpha=0.6, label="5-s rms / σ (all realisations)")
     ax.axvline(1.0, color="0.3", lw=1.0, label="σ (spectral)")
     p95 = np.percentile(data.standard.rms_5s[i, :, k, :], 95, axis=-1) / data.standard.sigma[i, k]
@@ -293,13 +299,16 @@ def index_comparison_data(vehicle: rr.Vehicle, speed_kmh: ArrayLike, track: str 
     )
 
 
-def plot_index_comparison(data: IndexComparison):
+@styled
+def plot_index_comparison(data: IndexComparison, *, ax=None):
     """(a) W_z against speed; (b) N_MVZ against speed, the three points in each.
 
     Parameters
     ----------
     data : IndexComparison
         From :func:`index_comparison_data`.
+    ax : Axes or sequence of Axes, optional
+        Draw into these, as many as the figure has panels, instead of a new figure.
 
     Returns
     -------
@@ -312,7 +321,7 @@ def plot_index_comparison(data: IndexComparison):
     >>> len(ft.plot_index_comparison(ft.index_comparison_data(rr.PAPER_VEHICLE, [100.0, 200.0])).axes)
     2
     """
-    fig, ax = paper_figure("trust-sperling", 2, 1, figsize=(7.0, 6.5), sharex=True)
+    fig, ax = paper_figure("trust-sperling", 2, 1, height_in=5.6, ax=ax, sharex=True)
     for k, point in enumerate(rr.POINTS):
         ax[0].plot(data.speed_kmh, data.w_z[k], color=POINT_COLORS[point], label=point)
         ax[1].plot(data.speed_kmh, data.n_mvz[k], color=POINT_COLORS[point], label=point)
@@ -343,7 +352,8 @@ def _overlay_lines(ax, lines: tuple[FilteringLines, ...], equations, f_range, v_
             ax.plot(x, y, color=color, ls=ls, lw=0.7, label=f"eq. ({fam.equation})" if j == 0 else None)
 
 
-def plot_psd_map(data: PsdMap, lines: tuple[FilteringLines, ...], *, equations=(30, 31), decades: float = 5.0):
+@styled
+def plot_psd_map(data: PsdMap, lines: tuple[FilteringLines, ...], *, equations=(30, 31), decades: float = 5.0, ax=None):
     """The acceleration PSD over speed × frequency at C, B1, B2 with the filtering lines ``V_n(f)`` overlaid.
 
     Parameters
@@ -356,6 +366,8 @@ def plot_psd_map(data: PsdMap, lines: tuple[FilteringLines, ...], *, equations=(
         The equations whose lines are drawn.
     decades : float
         Range of the logarithmic colour scale below the maximum.
+    ax : Axes or sequence of Axes, optional
+        Draw into these, as many as the figure has panels, instead of a new figure.
 
     Returns
     -------
@@ -370,7 +382,7 @@ def plot_psd_map(data: PsdMap, lines: tuple[FilteringLines, ...], *, equations=(
     >>> len(ft.plot_psd_map(m, maps.filtering_lines(rr.PAPER_VEHICLE, 3)).axes)   # three panels and a colour bar
     4
     """
-    fig, ax = paper_figure("trust-psd-map", 3, 1, figsize=(7.0, 9.0), sharex=True)
+    fig, ax = paper_figure("trust-psd-map", 3, 1, height_in=7.7, ax=ax, sharex=True)
     top = float(data.psd.max())
     normer = LogNorm(vmin=top * 10**-decades, vmax=top)
     v_range = (float(data.speed_kmh[0]), float(data.speed_kmh[-1]))
@@ -401,8 +413,14 @@ def plot_psd_map(data: PsdMap, lines: tuple[FilteringLines, ...], *, equations=(
     return fig
 
 
+@styled
 def plot_comfort_bending_map(
-    data: ComfortBendingMap, lines: tuple[FilteringLines, ...], *, equations=(30, 31), trend_kmh: float | None = 30.0
+    data: ComfortBendingMap,
+    lines: tuple[FilteringLines, ...],
+    *,
+    equations=(30, 31),
+    trend_kmh: float | None = 30.0,
+    ax=None,
 ):
     """N_MVZ over speed × bending frequency at C, B1, B2, with the filtering lines of the bending family.
 
@@ -420,6 +438,8 @@ def plot_comfort_bending_map(
         The equations whose lines are drawn.
     trend_kmh : float or None
         Width of the running mean divided out [km/h], or None.
+    ax : Axes or sequence of Axes, optional
+        Draw into these, as many as the figure has panels, instead of a new figure.
 
     Returns
     -------
@@ -436,7 +456,7 @@ def plot_comfort_bending_map(
     """
     from scipy.ndimage import uniform_filter1d
 
-    fig, ax = paper_figure("trust-comfort-map", 3, 1, figsize=(7.0, 9.0), sharex=True)
+    fig, ax = paper_figure("trust-comfort-map", 3, 1, height_in=7.7, ax=ax, sharex=True)
     v_range = (float(data.speed_kmh[0]), float(data.speed_kmh[-1]))
     f_range = (float(data.bending_hz[0]), float(data.bending_hz[-1]))
     values = data.n_mv
