@@ -934,3 +934,10 @@ FIGURES: dict[str, PaperFigure] = {
     "fig03": PaperFigure("fig03", paper.PAPER_ITEMS["fig-3"], fig03_data, plot_fig03),
 }
 """The paper's figures this module reproduces, by key (``"figNN"``)."""
+
+BOOK_FIGURES: dict[str, PaperFigure] = {
+    "weightedpsd": PaperFigure(
+        "weightedpsd", "Weighted acceleration PSD at 250 km/h", weighted_psd_data, plot_weighted_psd
+    ),
+}
+"""The book's own figures in this chapter (not in the paper), by key."""

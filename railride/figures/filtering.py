@@ -741,3 +741,6 @@ FIGURES: dict[str, PaperFigure] = {
     "fig08": PaperFigure("fig08", PAPER_ITEMS["fig-8"], fig08_data, plot_fig08),
 }
 """The paper's figures this module reproduces, by key (``"figNN"``)."""
+
+BOOK_FIGURES: dict[str, PaperFigure] = {}
+"""The book's own figures in this chapter (not in the paper), by key."""

@@ -839,3 +839,9 @@ FIGURES: dict[str, PaperFigure] = {
     "fig01": PaperFigure("fig01", paper.PAPER_ITEMS["fig-1"], fig01_data, plot_fig01),
 }
 """The paper's figures this module reproduces, by key (``"figNN"``)."""
+
+BOOK_FIGURES: dict[str, PaperFigure] = {
+    "modeshapes": PaperFigure("modeshapes", "The carbody's mode shapes", mode_shapes_data, plot_mode_shapes),
+    "trackpsd": PaperFigure("trackpsd", "The track PSD (eqs. 2-3)", lambda vehicle: track_psd_data(), plot_track_psd),
+}
+"""The book's own figures in this chapter (not in the paper), by key."""

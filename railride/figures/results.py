@@ -1587,3 +1587,10 @@ FIGURES: dict[str, PaperFigure] = {
     "fig13": PaperFigure("fig13", PAPER_ITEMS["fig-13"], fig13_data, plot_fig13),
 }
 """The paper's figures this module reproduces, by key (``"figNN"``)."""
+
+BOOK_FIGURES: dict[str, PaperFigure] = {
+    "nmv-minima": PaperFigure(
+        "nmv-minima", "Minima of N_MVZ against the bending frequency", fig13_data, plot_nmv_minima
+    ),
+}
+"""The book's own figures in this chapter (not in the paper), by key."""

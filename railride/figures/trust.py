@@ -14,6 +14,7 @@ from numpy.typing import ArrayLike, NDArray
 from scipy.stats import norm
 
 import railride as rr
+from railride.figures.base import PaperFigure
 from railride.maps import ComfortBendingMap, FilteringLines, PsdMap
 from railride.plotting import POINT_COLORS, paper_figure, styled
 from railride.sperling import sperling_index
@@ -872,3 +873,7 @@ def sensitivity_250_data(vehicle: rr.Vehicle, track: str = "low", speed_kmh: flo
         [float(ci.B1) for _, ci in cases],
         [float(ci.B2) for _, ci in cases],
     )
+
+
+BOOK_FIGURES: dict[str, PaperFigure] = {}
+"""The book's own figures in this chapter (beyond the paper), by key."""
