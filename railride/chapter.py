@@ -23,6 +23,7 @@ from railride.paper import NOT_APPLICABLE, Comparison, assert_reproduced, publis
 from railride.vehicle import PAPER_VEHICLE, Vehicle, checked_vehicle, vehicle_from_file
 
 __all__ = [
+    "SHOW_DPI",
     "say",
     "show",
     "claims_table",
@@ -83,12 +84,25 @@ def say(text: str) -> Any:
     return Markdown(body)
 
 
-def show(fig: Any) -> None:
-    """Display a matplotlib figure once, in the cell that makes it, and release it.
+SHOW_DPI = 150
+"""Resolution of the figures the chapters show [dpi]: drawn at 1.5 times the 100 dpi they are laid out at, so they
+stay sharp on high-density screens (displayed at the layout's width)."""
+
+
+def show(fig: Any) -> Any:
+    """Show a matplotlib figure once, in the cell that makes it, as a PNG image at the book's layout width.
+
+    The image does not depend on the notebook's matplotlib backend (nothing is registered
+    with pyplot), so it is the same in the HTML book, in JupyterLab and under papermill.
 
     Parameters
     ----------
     fig : matplotlib.figure.Figure
+
+    Returns
+    -------
+    None
+        The image is displayed (``IPython.display.display``), not returned.
 
     Raises
     ------
@@ -97,17 +111,26 @@ def show(fig: Any) -> None:
 
     Examples
     --------
-    >>> import matplotlib.pyplot as plt
-    >>> show(plt.figure())  # doctest: +SKIP
+    >>> from railride.plotting import paper_figure
+    >>> fig, ax = paper_figure("example")
+    >>> show(fig)  # doctest: +SKIP
     """
-    import matplotlib.pyplot as plt
-    from IPython.display import display
+    import io
+
+    from IPython.display import Image, display
     from matplotlib.figure import Figure
 
     if not isinstance(fig, Figure):
         raise TypeError(f"show() takes a matplotlib Figure, got {type(fig).__name__}")
-    display(fig)
-    plt.close(fig)
+    buffer = io.BytesIO()
+    fig.savefig(buffer, format="png", dpi=SHOW_DPI, bbox_inches="tight", metadata={"Software": None})
+    png = buffer.getvalue()
+    display(Image(data=png, format="png", width=int(round(_png_width(png) * fig.dpi / SHOW_DPI))))
+    return None
+
+
+def _png_width(png: bytes) -> int:
+    return int.from_bytes(png[16:20], "big")  # the IHDR chunk: width, then height, as 4-byte integers
 
 
 def claims_table(verdicts: Any, *, where: bool = False) -> Any:

@@ -13,7 +13,6 @@ from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.collections import QuadMesh
 from matplotlib.figure import Figure
 from matplotlib.image import AxesImage
-from matplotlib.patches import Patch
 from matplotlib.text import Text
 from matplotlib.transforms import Bbox
 
@@ -164,10 +163,14 @@ def _data_hits(ax, box: Bbox, renderer) -> list[str]:
             if coll.get_transform().transform_path(p).intersects_bbox(box, filled=True):
                 hits.append(f"shape {coll.get_label()!r}")
                 break
-    for patch in ax.patches:
-        if patch.get_visible() and isinstance(patch, Patch) and _area(patch.get_window_extent(renderer), box) > 0:
+    for patch in ax.patches:  # bars, boxes; a background band (zorder <= 0.5) is not data
+        if patch.get_visible() and patch.get_zorder() > 0.5 and _area(patch.get_window_extent(renderer), box) > 0:
             hits.append("a bar or patch")
     return hits
+
+
+def _title(ax) -> str:
+    return ax.get_title() or ax.get_title("left") or ax.get_title("right") or "an axes"
 
 
 def _inside(box: Bbox, pts: np.ndarray) -> np.ndarray:
@@ -184,12 +187,12 @@ def data_under_labels(fig: Figure, renderer=None) -> list[str]:
         legend = ax.get_legend()
         if legend is not None and legend.get_visible():
             for hit in _data_hits(ax, legend.get_window_extent(renderer), renderer):
-                out.append(f"{ax.get_title() or 'an axes'}: the legend is crossed by {hit}")
+                out.append(f"{_title(ax)}: the legend is crossed by {hit}")
         for t in ax.texts:
             if not _visible_text(t) or _shielded(t):
                 continue
             for hit in _data_hits(ax, t.get_window_extent(renderer), renderer):
-                out.append(f"{ax.get_title() or 'an axes'}: {_name(t)} is crossed by {hit}")
+                out.append(f"{_title(ax)}: {_name(t)} is crossed by {hit}")
     return out
 
 

@@ -42,12 +42,55 @@ def _figure_directives():
     return found
 
 
+def _shown_items():
+    """Paper item (``fig-9``, ``table-1``) -> notebooks whose executed cells show it with its caption.
+
+    A figure: a code cell named by its ``mystnb.figure.name`` metadata that stores an image, followed by its
+    caption (the next Markdown cell, or the cell's own Markdown output) starting with "**Fig. N.**". A table: a
+    Markdown cell holding the caption "**Table N.**" and the label ``(table-N)=``, followed by a code cell that
+    stores an HTML table.
+    """
+    shown = {}
+    for nb in NOTEBOOKS:
+        cells = _cells(nb)
+        for i, cell in enumerate(cells):
+            after = cells[i + 1] if i + 1 < len(cells) else None
+            if cell["cell_type"] == "code":
+                name = cell.get("metadata", {}).get("mystnb", {}).get("figure", {}).get("name", "")
+                if not name.startswith("fig-"):
+                    continue
+                images = [o for o in cell.get("outputs", []) if "image/png" in o.get("data", {})]
+                caption = f"**Fig. {name.split('-')[1]}.**"
+                texts = [_source(after)] if after and after["cell_type"] == "markdown" else []
+                texts += [
+                    "".join(o["data"]["text/markdown"])
+                    for o in (after or {}).get("outputs", [])
+                    if "text/markdown" in o.get("data", {})
+                ]
+                if images and any(t.lstrip().startswith(caption) for t in texts):
+                    shown.setdefault(name, []).append(nb.name)
+            else:
+                for number in re.findall(r"\(table-(\d+)\)=", _source(cell)):
+                    tables = [
+                        o
+                        for o in (after or {}).get("outputs", [])
+                        if "<table" in "".join(o.get("data", {}).get("text/html", ""))
+                    ]
+                    if f"**Table {number}.**" in _source(cell) and tables:
+                        shown.setdefault(f"table-{number}", []).append(nb.name)
+    return shown
+
+
 @pytest.mark.parametrize("item", sorted(PAPER_ITEMS))
 def test_every_paper_figure_and_table_is_reproduced_once_and_captioned(item):
-    glued = _glued()
-    assert item in glued, f"{item} ({PAPER_ITEMS[item]}) is not reproduced by any notebook"
-    assert len(glued[item]) == 1, f"{item} is glued more than once: {glued[item]}"
-    assert item in _figure_directives(), f"{item} is glued but never shown with a {{glue:figure}} caption"
+    shown = _shown_items()
+    glued = _glued()  # chapters not yet rewritten still glue their figures
+    if item in glued and item not in shown:
+        assert len(glued[item]) == 1, f"{item} is glued more than once: {glued[item]}"
+        assert item in _figure_directives(), f"{item} is glued but never shown with a {{glue:figure}} caption"
+        return
+    assert item in shown, f"{item} ({PAPER_ITEMS[item]}) is not shown with its caption by any notebook"
+    assert len(shown[item]) == 1, f"{item} is shown more than once: {shown[item]}"
 
 
 def test_every_chapter_notebook_is_in_the_table_of_contents():

@@ -28,9 +28,9 @@ from railride.geometric import (
     plane_inputs,
     wheelset_phases,
 )
-from railride.paper import PAPER_ITEMS, published_values, resonance_frequencies
+from railride.paper import PAPER_ITEMS, is_paper_vehicle, resonance_frequencies
 from railride.plotting import paper_figure, styled
-from railride.vehicle import PAPER_VEHICLE, Vehicle, checked_vehicle
+from railride.vehicle import PAPER_VEHICLE, Vehicle, checked_vehicle  # noqa: F401 (PAPER_VEHICLE: the doctests)
 
 __all__ = [
     "FIGURES",
@@ -197,7 +197,7 @@ def _draw_bogie(ax, data: BogiePlaneData, panel: str, title: str) -> None:
         ax.plot(0.0, data.wheel_z_m[panel, instant].mean(), "o", color=_PLANE, ms=4, alpha=alpha)
     ax.set_title(title)
     ax.set_xlabel("position along the bogie (m)")
-    ax.set_ylabel("height (m, exaggerated)")
+    ax.set_ylabel("height (m)")
     ax.set_aspect("equal")
     ax.set_ylim(-0.45, 1.05)
 
@@ -352,7 +352,7 @@ def _draw_vehicle(ax, data: PlaneSketchData, pattern, title: str) -> None:
     half, d, r = data.carbody_length_m / 2, data.offsets_m, _WHEEL_RADIUS
     ax.add_patch(plt.Rectangle((-half, 2.0), 2 * half, 1.4, fill=False, color="0.7", lw=1.0))
     ax.annotate("", xy=(half - 0.5, 3.9), xytext=(half - 4.5, 3.9), arrowprops={"arrowstyle": "->", "color": "0.4"})
-    ax.text(half - 4.5, 4.1, "direction of travel", fontsize=9, color="0.4")
+    ax.text(half - 4.5, 4.1, "direction of travel", color="0.4")
     ax.axhline(0.0, color="0.8", lw=0.8)
     for sign, style, alpha in ((1, "-", 1.0), (-1, "--", 0.55)):
         z = sign * _LIFT * np.array(pattern, dtype=float) + r
@@ -496,9 +496,10 @@ def _velocity_data(vehicle, equations, bound_ids, freq, n_max) -> FilteringVeloc
             if fam.equation in equations:
                 families[name, fam.equation] = fam
     bounds: dict[int, tuple[tuple[float, str], ...]] = {eq: () for eq in equations}
-    if vehicle == PAPER_VEHICLE:  # the text's bounds are claims about Table 1 only
-        value = {e.id: e.value for e in published_values()}
-        bounds = {eq: tuple((value[i], name) for i, name in bound_ids[eq]) for eq in equations}
+    if is_paper_vehicle(vehicle):  # the text's bounds are claims about Table 1 only
+        from railride.claims import paper_value
+
+        bounds = {eq: tuple((paper_value(i), name) for i, name in bound_ids[eq]) for eq in equations}
     return FilteringVelocityData(tuple(equations), freq, families, bounds)
 
 
@@ -531,7 +532,7 @@ def fig07_data(vehicle: Vehicle, freq: dict[str, float] | None = None, n_max: in
     >>> round(float(d.families["bending", 28].speed_kmh[0]), 2)  # 4 a_b f at 8 Hz
     147.46
     """
-    ids = (("v_bogie_rigid_max", "pitch"), ("v_bogie_bending_second", "bending"))
+    ids = (("v-bogie-rigid-max", "pitch"), ("v-bogie-bending-second", "bending"))
     return _velocity_data(vehicle, (28, 29), {28: ids, 29: ids}, freq, n_max)
 
 
@@ -565,15 +566,15 @@ def fig08_data(vehicle: Vehicle, freq: dict[str, float] | None = None, n_max: in
     [(40.0, 'bounce'), (50.0, 'pitch'), (274.0, 'bending')]
     """
     names = ("bounce", "pitch", "bending")
-    ids = {eq: tuple((f"v_eq{eq}_{name}", name) for name in names) for eq in (30, 31)}
+    ids = {eq: tuple((f"v-eq{eq}-{name}", name) for name in names) for eq in (30, 31)}
     return _velocity_data(vehicle, (30, 31), ids, freq, n_max)
 
 
 _PANEL_TITLES = {
-    28: "(a) eq. (28): bounce",
-    29: "(b) eq. (29): pitch",
-    30: "(a) eq. (30): sym. bounce, antisym. pitch",
-    31: "(b) eq. (31): antisym. bounce, sym. pitch",
+    28: "(a) eq. (28): bounce of the bogie planes",
+    29: "(b) eq. (29): pitch of the bogie planes",
+    30: "(a) eq. (30): symmetrical bounce, antisymmetrical pitch",
+    31: "(b) eq. (31): antisymmetrical bounce, symmetrical pitch",
 }
 
 
@@ -585,21 +586,26 @@ def _velocity_panel(ax, data: FilteringVelocityData, equation: int) -> None:
         marker, color = FREQUENCY_STYLE[name]
         ax.semilogy(fam.n, fam.speed_kmh, marker, color=color, ms=4, ls="none", label=f"{name}, {f:.3g} Hz")
         n_max = max(n_max, int(fam.n.max()))
-    for value, name in data.bounds[equation]:
-        ax.axhline(value, color=FREQUENCY_STYLE[name][1], ls=":", lw=1.0)
-        ax.text(n_max + 0.4, value, f"{value:g}", color=FREQUENCY_STYLE[name][1], fontsize=9, va="center")
-    ax.set_title(_PANEL_TITLES[equation])
-    ax.set_xlabel("n")
+    # the text's bounds: a dotted line that stops short of its label, so the label is never struck through;
+    # of two bounds close together, the lower label goes under its line and the upper one over it
+    bounds = sorted(data.bounds[equation])
+    for i, (value, name) in enumerate(bounds):
+        color = FREQUENCY_STYLE[name][1]
+        ax.hlines(value, -0.5, n_max + 0.3, color=color, ls=":", lw=1.0)
+        close = (i > 0 and value / bounds[i - 1][0] < 1.6) or (i + 1 < len(bounds) and bounds[i + 1][0] / value < 1.6)
+        above = not close or i % 2 == 1
+        ax.text(n_max + 0.5, value, f"{value:g}", color=color, va="bottom" if above else "top", fontsize=10)
+    ax.set_title(_PANEL_TITLES[equation], loc="left")
     ax.xaxis.set_major_locator(MaxNLocator(integer=True))
-    ax.set_ylabel("filtering velocity (km/h)")
-    ax.set_xlim(-0.5, n_max + 2.0)
+    ax.set_ylabel("velocity (km/h)")
+    ax.set_xlim(-0.5, n_max + 2.5)
 
 
 def _plot_velocities(number: int, data: FilteringVelocityData, ax=None):
-    fig, ax = paper_figure(number, 1, 2, height_in=3.1, ax=ax, sharey=True)
+    fig, ax = paper_figure(number, 2, 1, height_in=5.6, ax=ax, sharex=True)
     for axis, eq in zip(ax, data.equations, strict=True):
         _velocity_panel(axis, data, eq)
-    ax[1].set_ylabel("")
+    ax[1].set_xlabel("n")
     handles, labels = ax[0].get_legend_handles_labels()
     fig.legend(handles, labels, loc="outside lower center", ncol=len(labels))
     return fig
