@@ -1,23 +1,63 @@
-"""The weight of a match: would minima placed at random sit as close to the filtering velocities?
+"""The weight of a match: do the minima sit at the filtering velocities more closely than at wrong ones?
 
 The results chapter pairs minima of response-versus-speed curves with the
 geometric filtering velocities of eqs. (28)–(31) and counts how many lie within a
-window (say 3 km/h) of one. Over 20–250 km/h, with the families at the
-bounce, pitch and bending frequencies, the predicted velocities are so dense at
-low speed that a large share of *all* speeds lies within the window of one. Two
-pure functions measure this:
+window (say 3 km/h) of one. Whether that count means anything depends on what
+"chance" is allowed to look like.
 
-* :func:`chance_rate`: the share of the speed range within ``window`` of some
-  predicted velocity, the probability that one speed drawn uniformly from the
-  range "matches";
-* :func:`match_test`: for ``m`` observed minima of which ``k`` match, the
-  probability that ``m`` speeds drawn independently and uniformly from the range
-  give ``k`` matches or more (exactly binomial, and by resampling as a check),
-  and the same for the mean distance to the nearest prediction.
+**Why a uniform null is not enough.** The filtering velocities of one family are
+``V_j = 4 a f / j`` (eqs. 28–31 together, ``j = 1, 2, …``): they crowd as
+``1/j``, so at low speed a large share of *all* speeds lies within the window of
+one (:func:`chance_rate`; for the paper's vehicle at 8 Hz every speed from 20 to
+60 km/h lies within 2 km/h of one). The minima of the response curves crowd the same way, for the same
+kinematic reason: the wheelset phases ``omega d / V`` turn faster at low speed.
+Minima placed uniformly in speed (:func:`uniform_null_p`) put most of their mass
+where the predictions are sparse, so a crowded set of minima beats that null even
+when it has nothing to do with the filtering: the uniform null is
+anti-conservative. It is kept only to show by how much.
 
-The null hypothesis (minima anywhere in the range, independently) ignores that
-minima of a smooth curve cannot crowd closer than its structure allows; it is the
-simplest reference, and a claim that does not beat it carries no weight.
+**The placebo null (scaled predictions).** :func:`placebo_test` keeps the minima
+where they are and keeps the structure of the predictions (their ``1/j``
+crowding, the coincidences between families and between frequencies): it scales
+*all* predicted velocities of the claim by one placebo factor ``s``, which is the
+same as evaluating eqs. (28)–(31) at a wrong frequency ``s f`` (or for wheelbases
+``s`` times the vehicle's). The statistic is the number ``k(s)`` of minima within
+the window of a scaled prediction; the claim has weight only if ``k(1)`` is
+exceptional among the ``k(s)``. The p-value is ``(#{k(s_i) >= k(1)} + 1) / (n + 1)``
+over ``n`` seeded draws ``s_i``, the usual Monte Carlo form, which is never zero.
+The null hypothesis is that the minima do not know the true scale: the true
+``s = 1`` is one more placebo. A simulation in the tests draws minima that crowd
+like the predictions but at an unrelated scale and checks that the p-values are
+uniform (and that the uniform null's are not).
+
+The parameters and why (the trust chapter shows how each verdict moves with them):
+
+* the scale is log-uniform (a factor and its inverse are equally likely) over
+  :data:`PLACEBO_SCALE_RANGE`, half an octave either side of 1. It must stay
+  inside the octave: the combined lattice ``{4 a f / j}`` scaled by 2 contains
+  the lattice itself (``8 a f / 2j = 4 a f / j``), so ``s = 1/2`` and ``s = 2``
+  are harmonics, not placebos. Within half an octave the lowest-order harmonic is
+  ``s = 4/3`` (a quarter of the predictions coincide), and the density of the
+  predictions in the range changes by at most ``±41 %``.
+* scales within :data:`PLACEBO_EXCLUSION` of 1 (``|ln s| <= 0.03``) are left
+  out: a 3 % scale moves a prediction at 100 km/h by 3 km/h, one window, so
+  closer placebos reproduce the true predictions inside the window over most of
+  the range and are copies of the claim, not placebos. With no exclusion the
+  p-value of a perfect match cannot fall below the share of the range such
+  near-copies occupy (a few per cent), whatever the evidence.
+
+Two more rules make the family of claims fair:
+
+* :func:`merge_coincident`: minima of different curves (C, B1, B2) closer than
+  :data:`MERGE_KMH` are one feature of the vehicle seen at three points, not three
+  independent matches; they count once, at their mean.
+* :func:`holm_adjust`: several claims are tested at once; Holm's step-down
+  adjustment keeps the probability of declaring *any* false claim below
+  ``alpha`` whatever the dependence between the claims (they share the vehicle and
+  partly the curves), and is uniformly more powerful than Bonferroni's.
+  Benjamini–Hochberg would control the false discovery rate instead, which needs
+  positive dependence and answers a different question (what share of the
+  declared claims is false), weaker than a book's "this claim holds".
 """
 
 from __future__ import annotations
@@ -29,30 +69,85 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from scipy.stats import binom
 
-import railride as rr
-from railride._checks import KMH, positive_array, positive_scalar
-from railride.geometric import N_MAX_LIMIT
+from railride import _checks
+from railride._checks import KMH, positive_array, positive_scalar, real_array, scalar, show, whole_number
+from railride.geometric import N_MAX_LIMIT, filtering_velocities
+from railride.vehicle import Vehicle, checked_vehicle
 
-__all__ = ["SPEED_RANGE_KMH", "velocities_in_range", "chance_rate", "MatchTest", "match_test"]
+__all__ = [
+    "SWEEP_RANGE_KMH",
+    "PLACEBO_SCALE_RANGE",
+    "PLACEBO_EXCLUSION",
+    "MERGE_KMH",
+    "N_DRAWS_RANGE",
+    "velocities_in_range",
+    "chance_rate",
+    "match_count",
+    "uniform_null_p",
+    "merge_coincident",
+    "holm_adjust",
+    "placebo_scales",
+    "placebo_counts",
+    "PlaceboTest",
+    "placebo_test",
+]
 
-SPEED_RANGE_KMH = (20.0, 250.0)
-"""The speed range of the paper's Figs. 10 and 12 [km/h]."""
+SWEEP_RANGE_KMH = (20.0, 250.0)
+"""The paper's speed sweep, the range of its Figs. 10 and 12 [km/h] (not the accepted speeds,
+:data:`railride._checks.SPEED_RANGE_KMH`)."""
+
+PLACEBO_SCALE_RANGE = (2**-0.5, 2**0.5)
+"""Range of the placebo scale factor ``s`` (log-uniform): half an octave either side of 1 (see the module text)."""
+
+PLACEBO_EXCLUSION = 0.03
+"""Placebo scales with ``|ln s|`` at most this are left out: they move a prediction at 100 km/h by less than
+3 km/h, one window (see the module text)."""
+
+MERGE_KMH = 3.0
+"""Minima of different curves closer than this [km/h] are one feature (:func:`merge_coincident`); the largest
+gap between the coincident minima of the paper's vehicle at C, B1 and B2 is 1.2 km/h."""
+
+N_DRAWS_RANGE = (100, 10**7)
+"""Accepted number of placebo draws: fewer than 100 cannot resolve p = 0.01; more only costs time."""
+
+_CHUNK = 65_536  # placebo scales evaluated per block (bounds the memory of the vectorised count)
 
 
 def _range(speed_range_kmh: object) -> tuple[float, float]:
-    if not isinstance(speed_range_kmh, (tuple, list)) or len(speed_range_kmh) != 2:
-        raise ValueError(f"speed_range_kmh must be a pair (lower, upper) in km/h, got {speed_range_kmh!r}")
-    lo = positive_scalar("speed range lower edge", speed_range_kmh[0], "km/h")
-    hi = positive_scalar("speed range upper edge", speed_range_kmh[1], "km/h")
+    if not isinstance(speed_range_kmh, (tuple, list)):
+        raise TypeError(f"speed_range_kmh must be a pair (lower, upper) in km/h, got {show(speed_range_kmh)}")
+    if len(speed_range_kmh) != 2:
+        raise ValueError(f"speed_range_kmh must be a pair (lower, upper) in km/h, got {show(speed_range_kmh)}")
+    edges = []
+    for name, value in zip(("lower", "upper"), speed_range_kmh, strict=True):
+        scalar(f"speed range {name} edge", value, "km/h")
+        edges.append(float(_checks.speed_kmh(value, f"speed range {name} edge")))
+    lo, hi = edges
     if lo >= hi:
         raise ValueError(f"speed range must have lower edge < upper edge, got ({lo!r}, {hi!r}) km/h")
     return lo, hi
 
 
+def _velocities_between(vehicle: Vehicle, freqs: NDArray[np.float64], lo: float, hi: float) -> NDArray[np.float64]:
+    """Every filtering velocity (eqs. 28–31) at ``freqs`` in ``[lo, hi]`` km/h, ``lo > 0``, ascending."""
+    out = []
+    for f in freqs:
+        # the n-th velocity of every family is below 4 a_c f / n (a_b < a_c), so this n reaches below lo
+        n_max = int(np.ceil(4 * vehicle.a_c * f / KMH / lo)) + 1
+        if n_max > N_MAX_LIMIT:
+            raise ValueError(
+                f"the filtering velocities at {f:g} Hz down to {lo:.3g} km/h need n up to {n_max}, above the "
+                f"limit {N_MAX_LIMIT}: raise the lower edge of the range or narrow the window"
+            )
+        for fam in filtering_velocities(vehicle, float(f), n_max):
+            out.append(fam.speed_kmh[(fam.speed_kmh >= lo) & (fam.speed_kmh <= hi)])
+    return np.sort(np.concatenate(out))
+
+
 def velocities_in_range(
-    vehicle: rr.Vehicle,
+    vehicle: Vehicle,
     f_hz: Sequence[float],
-    speed_range_kmh: tuple[float, float] = SPEED_RANGE_KMH,
+    speed_range_kmh: tuple[float, float] = SWEEP_RANGE_KMH,
     *,
     margin_kmh: float = 0.0,
 ) -> NDArray[np.float64]:
@@ -68,9 +163,9 @@ def velocities_in_range(
     f_hz : sequence of float
         Frequencies [Hz] (e.g. the carbody resonance frequencies).
     speed_range_kmh : (float, float)
-        The range [km/h].
+        The range [km/h], two accepted running speeds (:data:`railride._checks.SPEED_RANGE_KMH`).
     margin_kmh : float
-        Also keep velocities this far outside the range (>= 0).
+        Also keep velocities this far outside the range (>= 0, below the lower edge).
 
     Returns
     -------
@@ -79,8 +174,11 @@ def velocities_in_range(
 
     Raises
     ------
+    TypeError
+        If ``vehicle`` is not a Vehicle, or a number or the range has the wrong type.
     ValueError
-        For an invalid range, margin or frequency.
+        For an invalid range, margin or frequency, or a lower edge so low that the
+        families would need ``n`` beyond :data:`railride.geometric.N_MAX_LIMIT`.
 
     Examples
     --------
@@ -90,33 +188,43 @@ def velocities_in_range(
     >>> [round(float(x), 1) for x in v]
     [218.9, 273.6]
     """
+    vehicle = checked_vehicle("vehicle", vehicle)
     lo, hi = _range(speed_range_kmh)
-    margin = float(margin_kmh)
-    if not np.isfinite(margin) or margin < 0:
-        raise ValueError(f"margin_kmh must be finite and >= 0, got {margin_kmh!r}")
-    freqs = positive_array("f_hz", list(f_hz), "Hz").ravel()  # refuses an empty list
-    floor = max(lo - margin, 1e-9)
-    out = []
-    for f in freqs:
-        # largest velocity of any family is 4 a_c f; the n-th is about 2 a f / n, so this n reaches below the floor
-        n_max = int(np.ceil(4 * vehicle.a_c * f / KMH / floor)) + 1
-        for fam in rr.filtering_velocities(vehicle, float(f), min(n_max, N_MAX_LIMIT)):
-            out.append(fam.speed_kmh[(fam.speed_kmh >= lo - margin) & (fam.speed_kmh <= hi + margin)])
-    return np.sort(np.concatenate(out))
+    margin = scalar("margin_kmh", margin_kmh, "km/h")
+    if not np.isfinite(margin) or margin < 0 or margin >= lo:
+        raise ValueError(f"margin_kmh must be finite, >= 0 and below the lower edge {lo:g} km/h, got {margin_kmh!r}")
+    freqs = np.atleast_1d(_checks.frequency("f_hz", f_hz)).ravel()  # refuses an empty list
+    return _velocities_between(vehicle, freqs, lo - margin, hi + margin)
+
+
+def _velocities(name: str, velocities_kmh: ArrayLike) -> NDArray[np.float64]:
+    v = np.sort(np.atleast_1d(positive_array(name, velocities_kmh, "km/h")).ravel())
+    return v
+
+
+def _minima(minima_kmh: ArrayLike, lo: float | None = None, hi: float | None = None) -> NDArray[np.float64]:
+    x = np.atleast_1d(real_array("minima_kmh", minima_kmh, "km/h", allow_empty=True)).ravel()
+    if not np.all(np.isfinite(x)):
+        raise ValueError("minima_kmh must be finite")
+    if lo is not None and np.any((x < lo) | (x > hi)):
+        bad = float(x[(x < lo) | (x > hi)][0])
+        raise ValueError(f"every minimum must lie within the range {lo:g}-{hi:g} km/h, got {bad:g} km/h")
+    return x
 
 
 def chance_rate(
-    velocities_kmh: ArrayLike, window_kmh: float, speed_range_kmh: tuple[float, float] = SPEED_RANGE_KMH
+    velocities_kmh: ArrayLike, window_kmh: float, speed_range_kmh: tuple[float, float] = SWEEP_RANGE_KMH
 ) -> float:
     """Share of the speed range lying within ``window_kmh`` of at least one velocity.
 
-    ``|[lo, hi] ∩ ⋃_i [v_i − w, v_i + w]| / (hi − lo)``. Velocities outside the
-    range count with the part of their window that reaches into it.
+    ``|[lo, hi] ∩ ⋃_i [v_i − w, v_i + w]| / (hi − lo)``: the probability that one
+    speed drawn uniformly from the range "matches" (the uniform null). Velocities
+    outside the range count with the part of their window that reaches into it.
 
     Parameters
     ----------
     velocities_kmh : array_like
-        Predicted velocities [km/h].
+        Predicted velocities [km/h], finite and > 0.
     window_kmh : float
         Half-width of the window [km/h], > 0.
     speed_range_kmh : (float, float)
@@ -129,9 +237,11 @@ def chance_rate(
 
     Raises
     ------
+    TypeError
+        If an argument has the wrong type.
     ValueError
         If the window is not finite and > 0, the range is invalid, or a velocity is
-        not finite.
+        not finite and > 0.
 
     Examples
     --------
@@ -143,9 +253,7 @@ def chance_rate(
     """
     lo, hi = _range(speed_range_kmh)
     w = positive_scalar("window_kmh", window_kmh, "km/h")
-    v = np.sort(np.asarray(velocities_kmh, dtype=float).ravel())
-    if not np.all(np.isfinite(v)):
-        raise ValueError("velocities_kmh must be finite")
+    v = _velocities("velocities_kmh", velocities_kmh)
     start = np.clip(v - w, lo, hi)
     stop = np.clip(v + w, lo, hi)
     covered, reach = 0.0, lo
@@ -157,135 +265,491 @@ def chance_rate(
     return float(covered / (hi - lo))
 
 
-@dataclass(frozen=True)
-class MatchTest:
-    """How many minima match, and how likely as many would match by chance.
+def _counts(x: NDArray[np.float64], v: NDArray[np.float64], w: float, s: NDArray[np.float64]) -> NDArray[np.int64]:
+    """``k(s)``: number of ``x`` within ``w`` of some ``s * v`` (``v`` sorted), for each scale ``s``."""
+    out = np.zeros(s.size, dtype=np.int64)
+    if x.size == 0 or v.size == 0:  # no minimum, or no prediction near the range: nothing matches
+        return out
+    for i in range(0, s.size, _CHUNK):
+        sc = s[i : i + _CHUNK, None]
+        j = np.searchsorted(v, x[None, :] / sc)  # s v is sorted like v: x's neighbours are s v[j - 1], s v[j]
+        below, above = v[np.clip(j - 1, 0, v.size - 1)], v[np.clip(j, 0, v.size - 1)]
+        d = np.minimum(np.abs(x - sc * below), np.abs(x - sc * above))
+        out[i : i + _CHUNK] = np.sum(d <= w, axis=1)
+    return out
+
+
+def placebo_counts(
+    minima_kmh: ArrayLike, velocities_kmh: ArrayLike, window_kmh: float, scales: ArrayLike
+) -> NDArray[np.int64]:
+    """For each scale ``s``: how many minima lie within ``window_kmh`` of some velocity times ``s``.
+
+    ``k(s) = #{i : min_j |x_i − s v_j| <= w}``; ``k(1)`` is :func:`match_count`.
+    The velocities must cover ``[(lo − w) / s, (hi + w) / s]`` for every scale and
+    every minimum in ``[lo, hi]`` (:func:`placebo_test` sees to it).
+
+    Parameters
+    ----------
+    minima_kmh : array_like
+        Speeds of the minima [km/h] (may be empty: every count is then 0).
+    velocities_kmh : array_like
+        Predicted velocities [km/h], finite and > 0, at least one.
+    window_kmh : float
+        Half-width of the window [km/h], > 0.
+    scales : array_like
+        Scale factors, finite and > 0.
+
+    Returns
+    -------
+    ndarray of int
+        ``k(s)`` for each scale, in the order given.
+
+    Raises
+    ------
+    TypeError
+        If an argument has the wrong type.
+    ValueError
+        If a value is empty (velocities, scales), not finite, or not > 0.
+
+    Examples
+    --------
+    A minimum at 100 km/h and a prediction at 95 km/h: only the scales that bring
+    ``95 s`` within 3 km/h of 100 count it.
+
+    >>> from railride.evidence import placebo_counts
+    >>> placebo_counts([100.0], [95.0], 3.0, [1.0, 1.03, 1.05, 1.1]).tolist()
+    [0, 1, 1, 0]
+    """
+    x = _minima(minima_kmh)
+    v = _velocities("velocities_kmh", velocities_kmh)
+    w = positive_scalar("window_kmh", window_kmh, "km/h")
+    s = np.atleast_1d(positive_array("scales", scales, "")).ravel()
+    return _counts(x, v, w, s)
+
+
+def match_count(minima_kmh: ArrayLike, velocities_kmh: ArrayLike, window_kmh: float) -> int:
+    """Number of minima within ``window_kmh`` of at least one predicted velocity.
+
+    Parameters
+    ----------
+    minima_kmh : array_like
+        Speeds of the minima [km/h] (may be empty).
+    velocities_kmh : array_like
+        Predicted velocities [km/h], finite and > 0, at least one.
+    window_kmh : float
+        Half-width of the window [km/h], > 0.
+
+    Returns
+    -------
+    int
+        The count ``k`` (a distance equal to the window counts).
+
+    Raises
+    ------
+    TypeError, ValueError
+        As :func:`placebo_counts`.
+
+    Examples
+    --------
+    >>> from railride.evidence import match_count
+    >>> match_count([50.0, 120.0, 180.0], [50.5, 119.0, 200.0], 3.0)
+    2
+    """
+    return int(placebo_counts(minima_kmh, velocities_kmh, window_kmh, [1.0])[0])
+
+
+def uniform_null_p(
+    minima_kmh: ArrayLike,
+    velocities_kmh: ArrayLike,
+    window_kmh: float,
+    speed_range_kmh: tuple[float, float] = SWEEP_RANGE_KMH,
+) -> float:
+    """P-value of the *uniform null* (anti-conservative, for comparison only): ``P(X >= k)``, ``X ~ B(m, rate)``.
+
+    The probability that ``m`` speeds drawn independently and uniformly from the
+    range would give ``k`` matches or more, ``rate`` being :func:`chance_rate`.
+    It ignores that minima crowd at low speed like the predictions, and so
+    overstates the evidence (see the module text); :func:`placebo_test` is the
+    test to use.
+
+    Parameters
+    ----------
+    minima_kmh : array_like
+        Speeds of the ``m`` minima [km/h], within the range (at least one).
+    velocities_kmh : array_like
+        Predicted velocities [km/h], covering the range ± one window (e.g.
+        :func:`velocities_in_range` with ``margin_kmh=window_kmh``).
+    window_kmh : float
+        Half-width of the window [km/h], > 0.
+    speed_range_kmh : (float, float)
+        The range the minima were sought in [km/h].
+
+    Returns
+    -------
+    float
+        The binomial tail, in (0, 1].
+
+    Raises
+    ------
+    TypeError
+        If an argument has the wrong type.
+    ValueError
+        If there is no minimum, a minimum lies outside the range, or another value is invalid.
+
+    Examples
+    --------
+    Two of two minima match where the chance rate is ``18 / 230``:
+
+    >>> from railride.evidence import uniform_null_p
+    >>> round(uniform_null_p([50.0, 120.0], [50.5, 119.0, 200.0], 3.0, (20.0, 250.0)), 4)
+    0.0061
+    """
+    lo, hi = _range(speed_range_kmh)
+    x = _minima(minima_kmh, lo, hi)
+    if x.size == 0:
+        raise ValueError("minima_kmh must hold at least one minimum")
+    k = match_count(x, velocities_kmh, window_kmh)
+    rate = chance_rate(velocities_kmh, window_kmh, (lo, hi))
+    return float(binom.sf(k - 1, x.size, rate))
+
+
+def merge_coincident(groups: Sequence[ArrayLike], within_kmh: float = MERGE_KMH) -> NDArray[np.float64]:
+    """Minima of several curves with the coincident ones counted once, at their mean.
+
+    The minima of all curves are taken in ascending order (ties by curve order).
+    Each opens a cluster unless it lies within ``within_kmh`` of the first
+    (lowest) member of the open cluster *and* its curve has no member there yet,
+    in which case it joins it. A cluster is thus at most ``within_kmh`` wide and
+    holds at most one minimum per curve: two minima of one curve are never merged
+    (they are two features of that curve), and with one curve nothing merges.
+
+    Parameters
+    ----------
+    groups : sequence of array_like
+        One array of minima [km/h] per curve (an empty array for a curve without minima);
+        a 2-D array is one row per curve.
+    within_kmh : float
+        Merging distance [km/h], finite and >= 0.
+
+    Returns
+    -------
+    ndarray
+        The mean of each cluster [km/h], ascending.
+
+    Raises
+    ------
+    TypeError
+        If ``groups`` is not a sequence of arrays (a number in place of a curve's array) or a value is not real.
+    ValueError
+        If a minimum is not finite or ``within_kmh`` is negative or not finite.
+
+    Examples
+    --------
+    The pooled minima of the comfort index at C, B1, B2 of the paper's vehicle near
+    21, 50 and 84 km/h:
+
+    >>> from railride.evidence import merge_coincident
+    >>> merge_coincident([[49.3, 84.8], [21.2, 83.6], [21.7, 50.4]]).round(2).tolist()
+    [21.45, 49.85, 84.2]
+    >>> merge_coincident([[21.0, 22.2, 23.2]]).tolist()   # one curve: nothing merges
+    [21.0, 22.2, 23.2]
+    """
+    if isinstance(groups, np.ndarray) and groups.ndim == 2:  # one row per curve
+        groups = list(groups)
+    if isinstance(groups, (str, bytes)) or not isinstance(groups, Sequence):
+        raise TypeError(f"groups must be a sequence of arrays of minima, one per curve, got {show(groups)}")
+    within = scalar("within_kmh", within_kmh, "km/h")
+    if not np.isfinite(within) or within < 0:
+        raise ValueError(f"within_kmh must be finite and >= 0, got {within_kmh!r}")
+    points: list[tuple[float, int]] = []
+    for g, group in enumerate(groups):
+        if np.ndim(group) == 0:
+            raise TypeError(f"groups[{g}] must be an array of minima (one curve), got {show(group)}")
+        x = _minima(group)
+        points += [(float(v), g) for v in x]
+    points.sort()
+    means: list[float] = []
+    first, members, curves = 0.0, [], set()
+    for x, g in points:
+        if members and x - first <= within and g not in curves:
+            members.append(x)
+            curves.add(g)
+            continue
+        if members:
+            means.append(float(np.mean(members)))
+        first, members, curves = x, [x], {g}
+    if members:
+        means.append(float(np.mean(members)))
+    return np.asarray(means, dtype=float)
+
+
+def holm_adjust(p_values: ArrayLike) -> NDArray[np.float64]:
+    """Holm's step-down adjusted p-values: a claim holds at family-wise level ``alpha`` if its value is <= ``alpha``.
+
+    With the ``m`` p-values sorted, ``p_(1) <= … <= p_(m)``, the adjusted value of
+    the ``i``-th is ``max_{j <= i} min(1, (m − j + 1) p_(j))``. Rejecting where it
+    is <= ``alpha`` is Holm's procedure, the closed test of Bonferroni tests: the
+    probability of declaring any true null false stays <= ``alpha`` under any
+    dependence between the tests.
+
+    Parameters
+    ----------
+    p_values : array_like, shape (m,)
+        The p-values, each in [0, 1].
+
+    Returns
+    -------
+    ndarray, shape (m,)
+        The adjusted p-values, in the order given; each >= its p-value and <= 1.
+
+    Raises
+    ------
+    TypeError
+        If ``p_values`` are not real numbers.
+    ValueError
+        If they are empty, not one-dimensional, or outside [0, 1].
+
+    Examples
+    --------
+    >>> from railride.evidence import holm_adjust
+    >>> holm_adjust([0.01, 0.04, 0.03, 0.5]).round(3).tolist()
+    [0.04, 0.09, 0.09, 0.5]
+    """
+    p = real_array("p_values", p_values, "")
+    if p.ndim != 1:
+        raise ValueError(f"p_values must be one-dimensional, got shape {p.shape}")
+    if not np.all(np.isfinite(p)) or np.any((p < 0) | (p > 1)):
+        raise ValueError(f"p_values must lie in [0, 1], got {show(p.tolist())}")
+    m = p.size
+    order = np.argsort(p, kind="stable")
+    adjusted = np.minimum(1.0, np.maximum.accumulate((m - np.arange(m)) * p[order]))
+    out = np.empty(m)
+    out[order] = adjusted
+    return out
+
+
+def _scale_range(scale_range: object, exclusion: object) -> tuple[float, float, float]:
+    if not isinstance(scale_range, (tuple, list)):
+        raise TypeError(f"scale_range must be a pair (lower, upper) of scale factors, got {show(scale_range)}")
+    if len(scale_range) != 2:
+        raise ValueError(f"scale_range must be a pair (lower, upper) of scale factors, got {show(scale_range)}")
+    lo = positive_scalar("scale_range lower edge", scale_range[0], "")
+    hi = positive_scalar("scale_range upper edge", scale_range[1], "")
+    x = scalar("exclusion", exclusion, "")
+    if not lo < 1 < hi:
+        raise ValueError(f"scale_range must hold 1 strictly inside, got ({lo!r}, {hi!r})")
+    if not np.isfinite(x) or x < 0 or x >= min(-np.log(lo), np.log(hi)):
+        raise ValueError(
+            f"exclusion must be >= 0 and below min(-ln {lo:g}, ln {hi:g}) = {min(-np.log(lo), np.log(hi)):.3g} "
+            f"(placebos on both sides of 1), got {exclusion!r}"
+        )
+    return lo, hi, x
+
+
+def placebo_scales(
+    n_draws: int,
+    scale_range: tuple[float, float] = PLACEBO_SCALE_RANGE,
+    exclusion: float = PLACEBO_EXCLUSION,
+    *,
+    seed: int = 0,
+) -> NDArray[np.float64]:
+    """``n_draws`` placebo scale factors, log-uniform on ``scale_range`` without ``|ln s| <= exclusion``.
+
+    ``ln s`` is uniform on ``[ln lo, −exclusion) ∪ (exclusion, ln hi]``, drawn
+    with ``numpy.random.default_rng(seed)``.
+
+    Parameters
+    ----------
+    n_draws : int
+        Number of scales, within :data:`N_DRAWS_RANGE`.
+    scale_range : (float, float)
+        ``(lo, hi)`` with ``0 < lo < 1 < hi``.
+    exclusion : float
+        Half-width of the excluded band of ``ln s`` around 0, >= 0 and below ``min(−ln lo, ln hi)``.
+    seed : int
+        Seed, >= 0.
+
+    Returns
+    -------
+    ndarray, shape (n_draws,)
+        The scale factors.
+
+    Raises
+    ------
+    TypeError
+        If an argument has the wrong type (a float ``n_draws``, a bool ``seed``, …).
+    ValueError
+        If a value is outside its domain.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from railride.evidence import placebo_scales
+    >>> s = placebo_scales(1000, (0.5, 2.0), 0.1, seed=1)
+    >>> bool(np.all(np.abs(np.log(s)) > 0.1) and np.all((s >= 0.5) & (s <= 2.0)))
+    True
+    """
+    n = whole_number("n_draws", n_draws, N_DRAWS_RANGE)
+    seed = whole_number("seed", seed, (0, 2**63 - 1))
+    lo, hi, x = _scale_range(scale_range, exclusion)
+    below = -x - np.log(lo)  # length of the lower piece of ln s
+    u = np.random.default_rng(seed).uniform(0.0, below + np.log(hi) - x, size=n)
+    return np.exp(np.where(u < below, np.log(lo) + u, x + (u - below)))
+
+
+@dataclass(frozen=True, eq=False)
+class PlaceboTest:
+    """How many minima match the predictions, and how many match the placebo-scaled predictions.
 
     Attributes
     ----------
     m, k : int
-        Number of minima, and of those within the window of a prediction.
+        Number of minima, and of those within the window of a prediction (``k(1)``).
     window_kmh : float
-    rate : float
-        :func:`chance_rate` of the predictions.
+        Half-width of the window [km/h].
+    scales : ndarray, shape (n_draws,)
+        The placebo scale factors drawn (:func:`placebo_scales`).
+    k_placebo : ndarray of int, shape (n_draws,)
+        ``k(s)`` for each placebo scale: the placebo distribution.
+    p_value : float
+        ``(#{k_placebo >= k} + 1) / (n_draws + 1)``.
+    n_draws, seed : int
+        Number of placebos and the seed they were drawn with.
+    scale_range : (float, float)
+        Range of the placebo scales.
+    exclusion : float
+        Excluded band ``|ln s| <= exclusion``.
     expected : float
-        ``m · rate``, the number of matches expected by chance.
-    p_binomial : float
-        ``P(X >= k)`` for ``X ~ Binomial(m, rate)``: the exact chance probability.
-    p_resampled : float
-        The same estimated from ``n_draws`` sets of ``m`` uniform speeds
-        (``(count + 1) / (n_draws + 1)``).
-    mean_distance_kmh : float
-        Mean distance of the minima to their nearest prediction.
-    p_distance : float
-        Share of the random sets whose mean distance is at most the observed one
-        (resampled as above).
-    n_draws : int
-        Number of random sets drawn.
+        Mean of ``k_placebo``: the count a wrong scale gives on average (a property).
 
     Examples
     --------
-    >>> from railride.evidence import match_test
-    >>> match_test([100.0], [101.0], 3.0, n_draws=100).k
-    1
+    >>> import railride as rr
+    >>> from railride.evidence import placebo_test
+    >>> t = placebo_test(rr.PAPER_VEHICLE, [1.17], [32.0, 53.4, 160.2], 2.0, n_draws=999)
+    >>> t.k, t.m, t.k_placebo.shape
+    (3, 3, (999,))
     """
 
     m: int
     k: int
     window_kmh: float
-    rate: float
-    expected: float
-    p_binomial: float
-    p_resampled: float
-    mean_distance_kmh: float
-    p_distance: float
+    scales: NDArray[np.float64]
+    k_placebo: NDArray[np.int64]
+    p_value: float
     n_draws: int
+    seed: int
+    scale_range: tuple[float, float]
+    exclusion: float
+
+    @property
+    def expected(self) -> float:
+        """Mean number of matches over the placebo scales.
+
+        Returns
+        -------
+        float
+
+        Examples
+        --------
+        >>> import railride as rr
+        >>> from railride.evidence import placebo_test
+        >>> t = placebo_test(rr.PAPER_VEHICLE, [1.17], [32.0, 53.4, 160.2], 2.0, n_draws=999)
+        >>> bool(t.expected < t.k)
+        True
+        """
+        return float(self.k_placebo.mean())
 
 
-def _nearest_distance(x: NDArray[np.float64], v: NDArray[np.float64]) -> NDArray[np.float64]:
-    """Distance from each ``x`` to the nearest of the sorted ``v``."""
-    if v.size == 1:
-        return np.abs(x - v[0])
-    j = np.clip(np.searchsorted(v, x), 1, v.size - 1)
-    return np.minimum(np.abs(x - v[j - 1]), np.abs(x - v[j]))
-
-
-def match_test(
+def placebo_test(
+    vehicle: Vehicle,
+    f_hz: Sequence[float],
     minima_kmh: ArrayLike,
-    velocities_kmh: ArrayLike,
     window_kmh: float = 3.0,
-    speed_range_kmh: tuple[float, float] = SPEED_RANGE_KMH,
+    speed_range_kmh: tuple[float, float] = SWEEP_RANGE_KMH,
     *,
-    n_draws: int = 20_000,
+    scale_range: tuple[float, float] = PLACEBO_SCALE_RANGE,
+    exclusion: float = PLACEBO_EXCLUSION,
+    n_draws: int = 10_000,
     seed: int = 0,
-) -> MatchTest:
-    """Test whether the minima sit closer to the predicted velocities than random speeds would.
+) -> PlaceboTest:
+    """Test whether the minima sit at the filtering velocities at ``f_hz`` more than at placebo-scaled ones.
+
+    The predictions are every filtering velocity of eqs. (28)–(31) at all the
+    frequencies ``f_hz`` (:func:`velocities_in_range`), computed far enough beyond
+    the range that every scaled prediction that can reach a minimum is present.
+    All of them are scaled by the same placebo factor (:func:`placebo_scales`);
+    see the module text for the null hypothesis and the choice of the parameters.
 
     Parameters
     ----------
+    vehicle : Vehicle
+        Supplies the half wheelbases.
+    f_hz : sequence of float
+        Frequencies of the predictions [Hz].
     minima_kmh : array_like
-        Speeds of the observed minima [km/h], inside the range.
-    velocities_kmh : array_like
-        Predicted filtering velocities [km/h] (e.g. :func:`velocities_in_range`
-        with a margin of one window, so that windows reaching into the range count).
+        Speeds of the observed minima [km/h], within the range (none: ``p = 1``).
     window_kmh : float
-        A minimum matches if it lies within this distance of a prediction.
+        A minimum matches if it lies within this distance of a prediction [km/h],
+        > 0 and below the lower edge of the range.
     speed_range_kmh : (float, float)
-        Range over which the minima were sought.
+        Range over which the minima were sought [km/h].
+    scale_range : (float, float)
+        Range of the placebo scales, ``lo < 1 < hi``.
+    exclusion : float
+        Scales with ``|ln s| <= exclusion`` are not placebos.
     n_draws : int
-        Random sets drawn for the resampled p-values (100 to 10⁷).
+        Number of placebo scales, within :data:`N_DRAWS_RANGE`.
     seed : int
-        Seed of ``numpy.random.default_rng``.
+        Seed of the placebo scales.
 
     Returns
     -------
-    MatchTest
+    PlaceboTest
 
     Raises
     ------
+    TypeError
+        If ``vehicle`` is not a Vehicle or another argument has the wrong type.
     ValueError
-        If there are no minima, a minimum lies outside the range, there is no
-        prediction, or a parameter is out of its domain.
+        If a minimum lies outside the range, the window reaches below 0 km/h, or a
+        parameter is outside its domain.
 
     Examples
     --------
-    >>> from railride.evidence import match_test
-    >>> t = match_test([50.0, 120.0], [50.5, 119.0, 200.0], 3.0, (20.0, 250.0), n_draws=1000)
-    >>> t.k, round(t.rate, 4), round(t.p_binomial, 4)
-    (2, 0.0783, 0.0061)
+    The minima of the PSD at C at the bounce frequency of the paper's vehicle sit
+    within 0.2 km/h of filtering velocities; no placebo scale does as well:
+
+    >>> import railride as rr
+    >>> from railride.evidence import placebo_test
+    >>> t = placebo_test(rr.PAPER_VEHICLE, [1.17], [21.5, 23.0, 32.0, 53.4, 160.2], 2.0)
+    >>> t.k, t.m, round(t.expected, 1), f"{t.p_value:.2g}"   # the smallest p of 10 000 draws
+    (5, 5, 2.7, '0.0001')
     """
+    vehicle = checked_vehicle("vehicle", vehicle)
+    freqs = np.atleast_1d(_checks.frequency("f_hz", f_hz)).ravel()
     lo, hi = _range(speed_range_kmh)
     w = positive_scalar("window_kmh", window_kmh, "km/h")
-    x = np.asarray(minima_kmh, dtype=float).ravel()
-    v = np.sort(np.asarray(velocities_kmh, dtype=float).ravel())
-    if x.size == 0:
-        raise ValueError("minima_kmh must hold at least one minimum")
-    if not np.all(np.isfinite(x)) or np.any((x < lo) | (x > hi)):
-        raise ValueError(f"every minimum must be finite and within the range {lo:g}-{hi:g} km/h")
-    if v.size == 0 or not np.all(np.isfinite(v)):
-        raise ValueError("velocities_kmh must hold at least one finite velocity")
-    if isinstance(n_draws, bool) or not isinstance(n_draws, (int, np.integer)) or not 100 <= n_draws <= 10**7:
-        raise ValueError(f"n_draws must be a whole number from 100 to 10^7, got {n_draws!r}")
-    if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
-        raise ValueError(f"seed must be a non-negative whole number, got {seed!r}")
-    m = x.size
-    dist = _nearest_distance(x, v)
-    k = int(np.sum(dist <= w))
-    rate = chance_rate(v, w, (lo, hi))
-    rng = np.random.default_rng(seed)
-    draws = rng.uniform(lo, hi, size=(int(n_draws), m))
-    d_rand = _nearest_distance(draws, v)
-    k_rand = np.sum(d_rand <= w, axis=1)
-    mean_obs = float(dist.mean())
-    return MatchTest(
-        m=m,
+    if w >= lo:
+        raise ValueError(
+            f"window_kmh = {w:g} km/h reaches below 0 km/h from the lower edge {lo:g} km/h of the range, "
+            "where the filtering velocities are infinitely dense"
+        )
+    x = _minima(minima_kmh, lo, hi)
+    s_lo, s_hi, _ = _scale_range(scale_range, exclusion)
+    scales = placebo_scales(n_draws, scale_range, exclusion, seed=seed)
+    v = _velocities_between(vehicle, freqs, (lo - w) / s_hi, (hi + w) / s_lo)
+    k = int(_counts(x, v, w, np.ones(1))[0])
+    k_placebo = _counts(x, v, w, scales)
+    return PlaceboTest(
+        m=int(x.size),
         k=k,
         window_kmh=w,
-        rate=rate,
-        expected=m * rate,
-        p_binomial=float(binom.sf(k - 1, m, rate)),
-        p_resampled=float((np.sum(k_rand >= k) + 1) / (n_draws + 1)),
-        mean_distance_kmh=mean_obs,
-        p_distance=float((np.sum(d_rand.mean(axis=1) <= mean_obs) + 1) / (n_draws + 1)),
-        n_draws=int(n_draws),
+        scales=scales,
+        k_placebo=k_placebo,
+        p_value=float((np.sum(k_placebo >= k) + 1) / (scales.size + 1)),
+        n_draws=int(scales.size),
+        seed=int(seed),
+        scale_range=(s_lo, s_hi),
+        exclusion=float(exclusion),
     )

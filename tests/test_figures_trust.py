@@ -9,7 +9,7 @@ import pytest  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402
 
 import railride as rr  # noqa: E402
-from railride import maps  # noqa: E402
+from railride import evidence, maps  # noqa: E402
 from railride.figures import trust as ft  # noqa: E402
 
 V = rr.PAPER_VEHICLE
@@ -44,11 +44,163 @@ def test_sensitivity_base_case_is_the_comfort_index_and_reversal_swaps_b1_b2():
     assert set(s.columns()) >= {"case", "C", "B1", "B2", "ranking"}
 
 
-def test_match_claims_rows_are_match_tests_of_the_recomputed_minima():
-    mc = ft.match_claims_data(V, n_draws=500)
-    assert len(mc.claim) == 5 and all(0 < p <= 1 for p in mc.p_binomial)
-    assert all(0 <= k <= m for k, m in zip(mc.k, mc.m, strict=True))
-    assert mc.expected == pytest.approx([m * r for m, r in zip(mc.m, mc.rate, strict=True)])
+@pytest.fixture(scope="module")
+def claims():
+    return ft.match_claims_data(V, n_draws=1000, seed=3)
+
+
+def test_match_claims_of_fig10_are_placebo_tests_of_the_minima_recomputed_from_the_curves(claims):
+    from railride.analysis import local_minima
+    from railride.figures.results import fig10_data
+
+    d10 = fig10_data(V)
+    for i, (point, mode) in enumerate([("C", "bounce"), ("B1", "pitch"), ("B2", "pitch"), ("C", "bending")]):
+        x = local_minima(d10.speed_kmh, d10.curve(point, mode), min_prominence=0.3).x
+        t = evidence.placebo_test(V, [d10.resonances_hz[mode]], x, 2.0, (20.0, 250.0), n_draws=1000, seed=3)
+        assert point in claims.claim[i] and mode in claims.claim[i]
+        assert (claims.m[i], claims.k[i], claims.p_placebo[i]) == (t.m, t.k, t.p_value)
+        np.testing.assert_array_equal(claims.tests[i].k_placebo, t.k_placebo)
+
+
+def _components(groups, within):
+    """Connected components of the graph joining minima of different curves closer than ``within`` (brute force)."""
+    pts = [(x, g) for g, xs in enumerate(groups) for x in xs]
+    parent = list(range(len(pts)))
+
+    def root(i):
+        while parent[i] != i:
+            i = parent[i]
+        return i
+
+    for i, (xi, gi) in enumerate(pts):
+        for j, (xj, gj) in enumerate(pts):
+            if gi != gj and abs(xi - xj) <= within:
+                parent[root(i)] = root(j)
+    return len({root(i) for i in range(len(pts))})
+
+
+def test_the_pooled_claim_counts_each_group_of_coincident_minima_once(claims):
+    from railride.analysis import local_minima
+    from railride.figures.results import fig12_data
+
+    d12 = fig12_data(V)
+    groups = [local_minima(d12.speed_kmh, y, min_prominence=0.001, log=False).x for y in d12.n_mv]
+    assert claims.m[-1] == _components(groups, 3.0) < sum(len(g) for g in groups)
+    merged = evidence.merge_coincident(groups, 3.0)
+    v = evidence.velocities_in_range(V, list(rr.paper.resonance_frequencies(V).values()), margin_kmh=3.0)
+    assert claims.k[-1] == evidence.match_count(merged, v, 3.0)
+
+
+def test_the_verdicts_are_holm_adjusted_placebo_p_values(claims):
+    np.testing.assert_allclose(claims.p_holm, evidence.holm_adjust(claims.p_placebo))
+    assert claims.survives == [p <= ft.ALPHA for p in claims.p_holm]
+    assert [t.p_value for t in claims.tests] == claims.p_placebo
+    cols = claims.columns()
+    assert len(cols["verdict"]) == 5 and cols["p, uniform null (anti-conservative)"]
+
+
+def test_the_uniform_null_column_is_the_binomial_tail_of_the_chance_rate(claims):
+    from scipy.stats import binom
+
+    for m, k, rate, p in zip(claims.m, claims.k, claims.rate, claims.p_uniform, strict=True):
+        assert p == pytest.approx(binom.sf(k - 1, m, rate))
+
+
+def test_for_the_paper_vehicle_the_uniform_null_overstates_every_claim(claims):
+    assert all(u < p for u, p in zip(claims.p_uniform, claims.p_placebo, strict=True))
+
+
+def test_a_non_vehicle_is_refused_with_a_type_error():
+    with pytest.raises(TypeError, match="vehicle"):
+        ft.match_claims_data("paper", n_draws=100)
+    with pytest.raises(ValueError, match="alpha"):
+        ft.match_claims_data(V, n_draws=100, alpha=1.5)
+
+
+@pytest.fixture(scope="module")
+def grid():
+    return ft.match_sensitivity_data(V, windows_kmh=[1.0, 3.0, 5.0], prominence_factors=[1.0, 3.0], n_draws=300)
+
+
+def test_the_sensitivity_at_the_claims_own_settings_is_the_claims_table():
+    s = ft.match_sensitivity_data(V, windows_kmh=None, prominence_factors=[1.0], n_draws=300, seed=3)
+    c = ft.match_claims_data(V, n_draws=300, seed=3)
+    assert s.claim == c.claim and s.window_kmh == c.window_kmh
+    assert (s.m, s.k, s.p_placebo, s.p_holm) == (c.m, c.k, c.p_placebo, c.p_holm)
+
+
+def test_a_wider_window_never_loses_a_match_and_a_higher_threshold_never_adds_a_minimum(grid):
+    rows = list(zip(grid.claim, grid.window_kmh, grid.prominence_factor, grid.m, grid.k, strict=True))
+    for claim in set(grid.claim):
+        for factor in (1.0, 3.0):
+            ks = [k for c, w, f, m, k in rows if c == claim and f == factor]
+            assert ks == sorted(ks)
+        if "pooled" not in claim:  # one curve: the minima at a higher threshold are a subset
+            for w in (1.0, 3.0, 5.0):
+                ms = [m for c, w_, f, m, k in rows if c == claim and w_ == w]
+                assert ms == sorted(ms, reverse=True)
+
+
+def test_each_setting_of_the_grid_is_holm_adjusted_on_its_own(grid):
+    for start in range(0, len(grid.claim), 5):  # rows: claims within a setting
+        block = slice(start, start + 5)
+        assert len(set(grid.claim[block])) == 5 and len(set(grid.window_kmh[block])) == 1
+        np.testing.assert_allclose(grid.p_holm[block], evidence.holm_adjust(grid.p_placebo[block]))
+    summary = grid.summary()
+    assert summary["settings"] == [6] * 5 and summary["claim"] == list(dict.fromkeys(grid.claim))
+
+
+def test_a_placebo_setting_of_the_grid_is_the_placebo_test_with_that_setting():
+    s = ft.match_sensitivity_data(
+        V, windows_kmh=None, prominence_factors=[1.0], scale_ranges=((0.5, 2.0),), exclusions=[0.0], n_draws=300
+    )
+    from railride.analysis import local_minima
+    from railride.figures.results import fig10_data
+
+    c = ft.match_claims_data(V, n_draws=300)
+    d10 = fig10_data(V)
+    x = local_minima(d10.speed_kmh, d10.curve("C", "bounce"), min_prominence=0.3).x
+    t = evidence.placebo_test(V, [1.17], x, 2.0, scale_range=(0.5, 2.0), exclusion=0.0, n_draws=300)
+    assert (s.p_placebo[0], s.scale_range[0], s.exclusion[0]) == (t.p_value, (0.5, 2.0), 0.0)
+    assert t.p_value != c.p_placebo[0]
+
+
+def test_the_placebo_distribution_is_the_histogram_of_the_placebo_counts(claims):
+    for i in range(len(claims.claim)):
+        d = ft.placebo_distribution_data(claims, i)
+        t = claims.tests[i]
+        np.testing.assert_allclose(d.share * t.n_draws, [np.sum(t.k_placebo == c) for c in range(t.m + 1)])
+        assert d.p_value == pytest.approx((d.share[d.k :].sum() * d.n_draws + 1) / (d.n_draws + 1))
+    assert ft.placebo_distribution_data(claims, claims.claim[2]).claim == claims.claim[2]
+    with pytest.raises(ValueError, match="no claim"):
+        ft.placebo_distribution_data(claims, "Fig. 99")
+    with pytest.raises(TypeError, match="MatchClaims"):
+        ft.placebo_distribution_data({"claim": []}, 0)
+    with pytest.raises(TypeError, match="position"):
+        ft.placebo_distribution_data(claims, 1.0)
+
+
+def test_the_placebo_plot_draws_into_the_given_axes_and_returns_what_it_drew(claims):
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(1, 2)
+    before = plt.get_fignums()
+    d = ft.placebo_distribution_data(claims, 4)
+    drawn = ft.plot_placebo_distribution(d, ax=axes[1])
+    assert drawn.ax is axes[1] and plt.get_fignums() == before and not axes[0].patches
+    np.testing.assert_allclose([b.get_height() for b in drawn.bars], d.share)
+    assert drawn.observed.get_xdata()[0] == d.k and drawn.ax.get_xlabel() and drawn.ax.get_ylabel()
+    plt.close(fig)
+
+
+def test_the_placebo_plot_changes_no_global_style(claims):
+    import matplotlib.pyplot as plt
+
+    rc = dict(matplotlib.rcParams)
+    drawn = ft.plot_placebo_distribution(ft.placebo_distribution_data(claims, 0))
+    assert dict(matplotlib.rcParams) == rc
+    assert drawn.ax.figure.get_facecolor()[:3] == (1.0, 1.0, 1.0)  # the house style, inside its context
+    plt.close(drawn.ax.figure)
 
 
 def test_index_comparison_counts_minima_and_rank_correlation():

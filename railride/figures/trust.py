@@ -14,6 +14,7 @@ from numpy.typing import ArrayLike, NDArray
 from scipy.stats import norm
 
 import railride as rr
+from railride import evidence
 from railride.maps import ComfortBendingMap, FilteringLines, PsdMap
 from railride.plotting import POINT_COLORS, paper_figure
 from railride.sperling import sperling_index
@@ -35,12 +36,18 @@ __all__ = [
     "index_comparison_summary",
     "MatchClaims",
     "match_claims_data",
+    "MatchSensitivity",
+    "match_sensitivity_data",
+    "PlaceboDistribution",
+    "placebo_distribution_data",
+    "PlaceboPlot",
+    "plot_placebo_distribution",
     "Sensitivity250",
     "sensitivity_250_data",
 ]
 
 ALPHA = 0.05
-"""A match claim survives if chance alone would do as well with probability below this."""
+"""Family-wise level of the match claims: a claim survives if its Holm-adjusted placebo p-value is at most this."""
 
 _LINE_STYLE = {28: ("#8e44ad", "-"), 29: ("#d68910", "-"), 30: ("0.15", "--"), 31: ("0.35", ":")}
 
@@ -595,9 +602,96 @@ def index_comparison_summary(data: IndexComparison) -> dict[str, float]:
     return out
 
 
+# --------------------------------------------------------------------------- the match claims (railride.evidence)
+
+_FIG10_CLAIMS = (("C", "bounce"), ("B1", "pitch"), ("B2", "pitch"), ("C", "bending"))
+_FIG10_WINDOW_KMH, _FIG10_PROMINENCE = 2.0, 0.3  # the results chapter's choices: km/h, decades of the PSD
+_FIG12_WINDOW_KMH, _FIG12_PROMINENCE = 3.0, 0.001  # km/h, units of N_MVZ
+
+
+@dataclass(frozen=True)
+class _Claim:
+    """One match claim: the curves whose minima are pooled, and the frequencies of its predictions."""
+
+    name: str
+    speed_kmh: NDArray[np.float64]
+    curves: tuple[NDArray[np.float64], ...]
+    log: bool  # prominence in decades (PSD) or in units of the curve (N_MVZ)
+    f_hz: tuple[float, ...]
+    window_kmh: float
+    prominence: float
+
+    def minima(self, factor: float, merge_kmh: float) -> NDArray[np.float64]:
+        """The minima at ``factor`` times the claim's prominence threshold, coincident ones once."""
+        from railride.analysis import local_minima
+
+        groups = [
+            local_minima(self.speed_kmh, y, min_prominence=factor * self.prominence, log=self.log).x
+            for y in self.curves
+        ]
+        return evidence.merge_coincident(groups, merge_kmh)
+
+
+def _match_claims(vehicle: rr.Vehicle, track: str) -> tuple[_Claim, ...]:
+    """The results chapter's five match claims: the four curves of Fig. 10 and the pooled curves of Fig. 12."""
+    from railride.figures.results import fig10_data, fig12_data
+    from railride.vehicle import checked_vehicle
+
+    vehicle = checked_vehicle("vehicle", vehicle)
+    d10 = fig10_data(vehicle, track=track)  # the curves of Fig. 10 and Fig. 12 themselves
+    f3 = tuple(d10.resonances_hz[mode] for mode in ("bounce", "pitch", "bending"))
+    claims = [
+        _Claim(
+            f"Fig. 10: PSD at {point}, {mode} frequency ({d10.resonances_hz[mode]:.3g} Hz)",
+            d10.speed_kmh,
+            (d10.curve(point, mode),),
+            True,
+            (d10.resonances_hz[mode],),
+            _FIG10_WINDOW_KMH,
+            _FIG10_PROMINENCE,
+        )
+        for point, mode in _FIG10_CLAIMS
+    ]
+    d12 = fig12_data(vehicle, track=track)
+    claims.append(
+        _Claim(
+            "Fig. 12: N_MVZ at C, B1, B2 (pooled, coincident minima once)",
+            d12.speed_kmh,
+            tuple(d12.n_mv),
+            False,
+            f3,
+            _FIG12_WINDOW_KMH,
+            _FIG12_PROMINENCE,
+        )
+    )
+    return tuple(claims)
+
+
+def _grid(name: str, values: object) -> list[float]:
+    from railride._checks import positive_array
+
+    return [float(x) for x in np.atleast_1d(positive_array(name, values, "")).ravel()]
+
+
+def _alpha(alpha: object) -> float:
+    from railride._checks import scalar
+
+    a = scalar("alpha", alpha, "")
+    if not 0 < a < 1:
+        raise ValueError(f"alpha must lie strictly between 0 and 1, got {alpha!r}")
+    return a
+
+
 @dataclass(frozen=True)
 class MatchClaims:
-    """Each claim "the minima sit at the filtering velocities", beside its chance rate and p-values.
+    """Each claim "the minima sit at the filtering velocities", tested against placebo-scaled predictions.
+
+    One entry per claim in each list. The p-value is that of the placebo null
+    (:func:`railride.evidence.placebo_test`), adjusted across the claims by
+    Holm's method (:func:`railride.evidence.holm_adjust`); a claim survives if
+    the adjusted value is at most ``alpha``. The uniform null
+    (:func:`railride.evidence.uniform_null_p`) is kept beside it to show how far it
+    overstates the evidence.
 
     Attributes
     ----------
@@ -605,32 +699,69 @@ class MatchClaims:
         What is claimed (figure, point, frequency).
     window_kmh : list of float
         Window of a match [km/h].
+    prominence : list of float
+        Smallest depth of a minimum (decades of the PSD for Fig. 10, units of N_MVZ for Fig. 12).
     m, k : list of int
-        Minima, and minima within the window.
-    rate, expected : list of float
-        Chance rate and ``m * rate``.
-    p_binomial, p_resampled, p_distance : list of float
-        As in :class:`railride.evidence.MatchTest`.
+        Minima (coincident minima of C, B1, B2 once), and minima within the window.
+    rate : list of float
+        Chance rate of the window (:func:`railride.evidence.chance_rate`).
+    p_uniform : list of float
+        P-value of the uniform null (anti-conservative; 1 for a claim without minima).
+    expected : list of float
+        Mean number of matches over the placebo scales.
+    p_placebo : list of float
+        P-value of the placebo null.
+    p_holm : list of float
+        ``p_placebo`` adjusted by Holm's method across the claims.
+    tests : tuple of PlaceboTest
+        The placebo tests themselves (their distributions: :func:`placebo_distribution_data`).
+    alpha : float
+        Family-wise level of the verdicts.
+    merge_kmh : float
+        Coincident minima of different curves within this distance count once [km/h].
 
     Examples
     --------
     >>> from railride.figures.trust import MatchClaims
-    >>> MatchClaims(["x"], [3.0], [2], [1], [0.5], [1.0], [0.75], [0.75], [0.5]).columns()["verdict"]
-    ['no better than chance']
+    >>> c = MatchClaims(["x"], [3.0], [0.3], [2], [1], [0.5], [0.75], [1.0], [0.6], [0.6], (), 0.05, 3.0)
+    >>> c.survives, c.columns()["verdict"]
+    ([False], ['not shown (Holm p > 0.05)'])
     """
 
     claim: list[str]
     window_kmh: list[float]
+    prominence: list[float]
     m: list[int]
     k: list[int]
     rate: list[float]
+    p_uniform: list[float]
     expected: list[float]
-    p_binomial: list[float]
-    p_resampled: list[float]
-    p_distance: list[float]
+    p_placebo: list[float]
+    p_holm: list[float]
+    tests: tuple[evidence.PlaceboTest, ...]
+    alpha: float
+    merge_kmh: float
+
+    @property
+    def survives(self) -> list[bool]:
+        """Whether each claim holds at the family-wise level ``alpha`` (Holm-adjusted p <= alpha).
+
+        Returns
+        -------
+        list of bool
+
+        Examples
+        --------
+        >>> from railride.figures.trust import MatchClaims
+        >>> c = MatchClaims(["x", "y"], [3.0] * 2, [0.3] * 2, [5, 5], [5, 2], [0.3] * 2, [1e-3, 0.5], [2.0] * 2,
+        ...                 [1e-4, 0.3], [2e-4, 0.3], (), 0.05, 3.0)
+        >>> c.survives
+        [True, False]
+        """
+        return [p <= self.alpha for p in self.p_holm]
 
     def columns(self) -> dict[str, list]:
-        """Table columns (p-values and rates rounded for display).
+        """Table columns, numbers as text at the precision they mean.
 
         Returns
         -------
@@ -639,31 +770,66 @@ class MatchClaims:
         Examples
         --------
         >>> from railride.figures.trust import MatchClaims
-        >>> MatchClaims(["x"], [3.0], [2], [2], [0.01], [0.02], [1e-4], [1e-4], [1e-4]).columns()["verdict"]
-        ['survives (p < 0.05)']
+        >>> c = MatchClaims(["x"], [3.0], [0.3], [5], [5], [0.3], [2.4e-3], [2.0], [1e-4], [1e-4], (), 0.05, 3.0)
+        >>> cols = c.columns()
+        >>> cols["p, placebo scales"], cols["p, uniform null (anti-conservative)"], cols["verdict"]
+        (['0.0001'], ['0.0024'], ['survives (Holm p ≤ 0.05)'])
         """
+        from railride.formatting import fixed, sig
+
+        n = len(self.claim)
         return {
             "claim": self.claim,
-            "window (km/h)": self.window_kmh,
+            "window (km/h)": [fixed(w, 0) for w in self.window_kmh],
             "minima": self.m,
             "within window": self.k,
-            "chance rate": [round(x, 3) for x in self.rate],
-            "expected by chance": [round(x, 1) for x in self.expected],
-            "p (binomial)": [f"{x:.2g}" for x in self.p_binomial],
-            "p (resampled)": [f"{x:.2g}" for x in self.p_resampled],
-            "p (mean distance)": [f"{x:.2g}" for x in self.p_distance],
-            "verdict": [f"survives (p < {ALPHA:g})" if p < ALPHA else "no better than chance" for p in self.p_binomial],
+            "expected, placebo scales": [fixed(x, 1) for x in self.expected],
+            "p, placebo scales": [sig(p, 2) for p in self.p_placebo],
+            f"p, Holm ({n} claims)": [sig(p, 2) for p in self.p_holm],
+            "verdict": [
+                f"survives (Holm p ≤ {self.alpha:g})" if ok else f"not shown (Holm p > {self.alpha:g})"
+                for ok in self.survives
+            ],
+            "chance rate": [fixed(r, 2) for r in self.rate],
+            "p, uniform null (anti-conservative)": [sig(p, 2) for p in self.p_uniform],
         }
 
 
-def match_claims_data(vehicle: rr.Vehicle, track: str = "low", *, n_draws: int = 20_000, seed: int = 0) -> MatchClaims:
-    """The match claims of the results chapter, recomputed, each with its chance rate and p-values.
+def _test_claims(
+    vehicle: rr.Vehicle,
+    claims: tuple[_Claim, ...],
+    minima: list[NDArray[np.float64]],
+    windows: list[float],
+    **placebo,
+) -> list[evidence.PlaceboTest]:
+    return [
+        evidence.placebo_test(vehicle, c.f_hz, x, w, (float(c.speed_kmh[0]), float(c.speed_kmh[-1])), **placebo)
+        for c, x, w in zip(claims, minima, windows, strict=True)
+    ]
+
+
+def match_claims_data(
+    vehicle: rr.Vehicle,
+    track: str = "low",
+    *,
+    n_draws: int = 10_000,
+    seed: int = 0,
+    scale_range: tuple[float, float] = evidence.PLACEBO_SCALE_RANGE,
+    exclusion: float = evidence.PLACEBO_EXCLUSION,
+    merge_kmh: float = evidence.MERGE_KMH,
+    alpha: float = ALPHA,
+) -> MatchClaims:
+    """The match claims of the results chapter, recomputed and tested against placebo-scaled predictions.
 
     Fig. 10: minima at least 0.3 decades deep of the PSD against speed (0.02 km/h
     steps) at the resonance frequencies, matched within 2 km/h to the filtering
     velocities at the same frequency. Fig. 12: minima at least 0.001 deep of
-    N_MVZ against speed (1 km/h steps) at the three points, matched within 3 km/h
-    to the velocities at all three frequencies. The range is 20–250 km/h.
+    N_MVZ against speed (1 km/h steps) at C, B1 and B2, pooled with the coincident
+    ones counted once (:func:`railride.evidence.merge_coincident`), matched within
+    3 km/h to the velocities at all three frequencies. These are the choices the
+    results chapter made after looking at the curves;
+    :func:`match_sensitivity_data` shows what the verdicts do when they change.
+    All claims use the same placebo scales (same seed).
 
     Parameters
     ----------
@@ -672,54 +838,494 @@ def match_claims_data(vehicle: rr.Vehicle, track: str = "low", *, n_draws: int =
     track : {"low", "high"}
         Track quality (eq. 2).
     n_draws : int
-        Random sets for the resampled p-values.
+        Placebo scales per claim.
     seed : int
-        Seed of the resampling.
+        Seed of the placebo scales.
+    scale_range : (float, float)
+        Range of the placebo scales (:data:`railride.evidence.PLACEBO_SCALE_RANGE`).
+    exclusion : float
+        Placebo scales with ``|ln s| <= exclusion`` are left out.
+    merge_kmh : float
+        Merging distance of coincident minima [km/h].
+    alpha : float
+        Family-wise level of the verdicts.
 
     Returns
     -------
     MatchClaims
 
+    Raises
+    ------
+    ValueError
+        If ``alpha`` is not strictly between 0 and 1 (the other arguments: as the functions of
+        :mod:`railride.evidence`).
+
     Examples
     --------
     >>> import railride as rr
     >>> from railride.figures import trust as ft
-    >>> len(ft.match_claims_data(rr.PAPER_VEHICLE, n_draws=200).claim)
-    5
+    >>> c = ft.match_claims_data(rr.PAPER_VEHICLE, n_draws=200)
+    >>> len(c.claim), c.m[-1], c.k[-1]   # the pooled claim of Fig. 12: 9 of 11 minima
+    (5, 11, 9)
     """
-    from railride.analysis import local_minima
-    from railride.evidence import match_test, velocities_in_range
-    from railride.figures.results import fig10_data, fig12_data
+    alpha = _alpha(alpha)
+    claims = _match_claims(vehicle, track)
+    minima = [c.minima(1.0, merge_kmh) for c in claims]
+    windows = [c.window_kmh for c in claims]
+    tests = _test_claims(
+        vehicle, claims, minima, windows, scale_range=scale_range, exclusion=exclusion, n_draws=n_draws, seed=seed
+    )
+    rate, p_uniform = [], []
+    for c, x, w in zip(claims, minima, windows, strict=True):
+        sweep = (float(c.speed_kmh[0]), float(c.speed_kmh[-1]))
+        v = evidence.velocities_in_range(vehicle, c.f_hz, sweep, margin_kmh=w)
+        rate.append(evidence.chance_rate(v, w, sweep))
+        p_uniform.append(evidence.uniform_null_p(x, v, w, sweep) if x.size else 1.0)
+    p = [t.p_value for t in tests]
+    return MatchClaims(
+        claim=[c.name for c in claims],
+        window_kmh=windows,
+        prominence=[c.prominence for c in claims],
+        m=[t.m for t in tests],
+        k=[t.k for t in tests],
+        rate=rate,
+        p_uniform=p_uniform,
+        expected=[t.expected for t in tests],
+        p_placebo=p,
+        p_holm=[float(x) for x in evidence.holm_adjust(p)],
+        tests=tuple(tests),
+        alpha=alpha,
+        merge_kmh=float(merge_kmh),
+    )
 
-    d10 = fig10_data(vehicle, track=track)  # the curves of Fig. 10 and Fig. 12 themselves
-    f3 = [d10.resonances_hz[mode] for mode in ("bounce", "pitch", "bending")]
-    rows: dict[str, list] = {name: [] for name in MatchClaims.__dataclass_fields__}
 
-    def add(claim: str, minima: NDArray[np.float64], freqs: list[float], window: float) -> None:
-        if minima.size == 0:
-            return
-        v = velocities_in_range(vehicle, freqs, margin_kmh=window)
-        t = match_test(minima, v, window, n_draws=n_draws, seed=seed)
-        for name, value in (
-            ("claim", claim),
-            ("window_kmh", window),
-            ("m", t.m),
-            ("k", t.k),
-            ("rate", t.rate),
-            ("expected", t.expected),
-            ("p_binomial", t.p_binomial),
-            ("p_resampled", t.p_resampled),
-            ("p_distance", t.p_distance),
-        ):
-            rows[name].append(value)
+@dataclass(frozen=True)
+class MatchSensitivity:
+    """The match claims' verdicts over a grid of windows, prominence thresholds and placebo settings.
 
-    for label, k, fi in (("bounce", 0, 0), ("pitch", 1, 1), ("pitch", 2, 1), ("bending", 0, 2)):
-        x = local_minima(d10.speed_kmh, d10.psd[:, k, fi], min_prominence=0.3).x
-        add(f"Fig. 10: PSD at {rr.POINTS[k]}, {label} frequency ({f3[fi]:.3g} Hz)", x, [f3[fi]], 2.0)
-    d12 = fig12_data(vehicle, track=track)
-    pooled = [local_minima(d12.speed_kmh, d12.n_mv[k], min_prominence=0.001, log=False).x for k in range(3)]
-    add("Fig. 12: N_MVZ at C, B1, B2 (pooled)", np.concatenate(pooled), f3, 3.0)
-    return MatchClaims(**rows)
+    One row per claim and setting. At each setting the p-values of all claims are
+    adjusted together (Holm), as in :class:`MatchClaims`.
+
+    Attributes
+    ----------
+    claim : list of str
+        The claim (as in :class:`MatchClaims`).
+    window_kmh : list of float
+        Window of a match [km/h].
+    prominence_factor : list of float
+        The prominence threshold as a multiple of the claim's own (:class:`MatchClaims` ``prominence``).
+    scale_range : list of (float, float)
+        Range of the placebo scales.
+    exclusion : list of float
+        Excluded band of ``|ln s|``.
+    m, k : list of int
+        Minima and matches.
+    p_placebo, p_holm : list of float
+        Placebo p-value and its Holm adjustment across the claims of the same setting.
+    alpha : float
+        Family-wise level.
+    n_draws, seed : int
+        Placebo scales per test and their seed.
+
+    Examples
+    --------
+    >>> from railride.figures.trust import MatchSensitivity
+    >>> s = MatchSensitivity(["x", "x"], [1.0, 2.0], [1.0, 1.0], [(0.7, 1.4)] * 2, [0.03] * 2, [4, 4], [4, 3],
+    ...                      [0.001, 0.2], [0.005, 0.6], 0.05, 2000, 0)
+    >>> s.summary()["survives in"]
+    ['1 of 2']
+    """
+
+    claim: list[str]
+    window_kmh: list[float]
+    prominence_factor: list[float]
+    scale_range: list[tuple[float, float]]
+    exclusion: list[float]
+    m: list[int]
+    k: list[int]
+    p_placebo: list[float]
+    p_holm: list[float]
+    alpha: float
+    n_draws: int
+    seed: int
+
+    @property
+    def survives(self) -> list[bool]:
+        """Whether the claim of each row holds at that setting (Holm-adjusted p <= alpha).
+
+        Returns
+        -------
+        list of bool
+
+        Examples
+        --------
+        >>> from railride.figures.trust import MatchSensitivity
+        >>> s = MatchSensitivity(["x"], [1.0], [1.0], [(0.7, 1.4)], [0.03], [4], [4], [0.001], [0.005], 0.05, 2000, 0)
+        >>> s.survives
+        [True]
+        """
+        return [p <= self.alpha for p in self.p_holm]
+
+    def columns(self) -> dict[str, list]:
+        """One row per claim and setting, numbers as text.
+
+        Returns
+        -------
+        dict of str to list
+
+        Examples
+        --------
+        >>> from railride.figures.trust import MatchSensitivity
+        >>> s = MatchSensitivity(["x"], [1.0], [1 / 3], [(2**-0.5, 2**0.5)], [0.03], [4], [4], [0.001], [0.005],
+        ...                      0.05, 2000, 0)
+        >>> s.columns()["placebo scales"], s.columns()["prominence (× the claim's)"]
+        (['0.71–1.41 without |ln s| ≤ 0.03'], ['0.33'])
+        """
+        from railride.formatting import fixed, sig
+
+        return {
+            "claim": self.claim,
+            "window (km/h)": [fixed(w, 1) for w in self.window_kmh],
+            "prominence (× the claim's)": [sig(f, 2) for f in self.prominence_factor],
+            "placebo scales": [
+                f"{sig(a, 2)}–{sig(b, 3)} without |ln s| ≤ {sig(x, 2)}"
+                for (a, b), x in zip(self.scale_range, self.exclusion, strict=True)
+            ],
+            "minima": self.m,
+            "within window": self.k,
+            "p, placebo scales": [sig(p, 2) for p in self.p_placebo],
+            "p, Holm": [sig(p, 2) for p in self.p_holm],
+            "survives": ["yes" if ok else "no" for ok in self.survives],
+        }
+
+    def summary(self) -> dict[str, list]:
+        """Per claim: in how many settings it survives, and the range of its placebo and Holm p-values.
+
+        Returns
+        -------
+        dict of str to list
+            ``claim, settings, survives in, p placebo (min–max), p Holm (min–max)``.
+
+        Examples
+        --------
+        >>> from railride.figures.trust import MatchSensitivity
+        >>> s = MatchSensitivity(["x", "x"], [1.0, 2.0], [1.0, 1.0], [(0.7, 1.4)] * 2, [0.03] * 2, [4, 4], [4, 3],
+        ...                      [0.001, 0.2], [0.005, 0.6], 0.05, 2000, 0)
+        >>> s.summary()["p Holm (min–max)"]
+        ['0.005–0.6']
+        """
+        from railride.formatting import sig
+
+        names = list(dict.fromkeys(self.claim))
+        out: dict[str, list] = {k: [] for k in ("claim", "settings", "survives in")}
+        out["p placebo (min–max)"], out["p Holm (min–max)"] = [], []
+        for name in names:
+            rows = [i for i, c in enumerate(self.claim) if c == name]
+            p = [self.p_placebo[i] for i in rows]
+            q = [self.p_holm[i] for i in rows]
+            out["claim"].append(name)
+            out["settings"].append(len(rows))
+            out["survives in"].append(f"{sum(self.survives[i] for i in rows)} of {len(rows)}")
+            out["p placebo (min–max)"].append(f"{sig(min(p), 2)}–{sig(max(p), 2)}")
+            out["p Holm (min–max)"].append(f"{sig(min(q), 2)}–{sig(max(q), 2)}")
+        return out
+
+
+def match_sensitivity_data(
+    vehicle: rr.Vehicle,
+    track: str = "low",
+    *,
+    windows_kmh: ArrayLike | None = (1.0, 2.0, 3.0, 4.0, 5.0),
+    prominence_factors: ArrayLike = (1 / 3, 1.0, 3.0),
+    scale_ranges: tuple[tuple[float, float], ...] = (evidence.PLACEBO_SCALE_RANGE,),
+    exclusions: ArrayLike = (evidence.PLACEBO_EXCLUSION,),
+    n_draws: int = 2_000,
+    seed: int = 0,
+    merge_kmh: float = evidence.MERGE_KMH,
+    alpha: float = ALPHA,
+) -> MatchSensitivity:
+    """The verdicts of :func:`match_claims_data` over every combination of the settings given.
+
+    The windows and prominence thresholds of the claims were chosen after looking
+    at the curves; this shows whether the verdicts depend on them. The default grid
+    is every window from 1 to 5 km/h (the same for all claims) and each claim's
+    threshold divided and multiplied by 3, with the default placebo settings; pass
+    ``windows_kmh=None`` (each claim's own window) with several ``scale_ranges`` and
+    ``exclusions`` to show what the placebo settings do instead.
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+        The vehicle.
+    track : {"low", "high"}
+        Track quality (eq. 2).
+    windows_kmh : array_like or None
+        Windows [km/h], each applied to every claim; None: each claim's own.
+    prominence_factors : array_like
+        Multiples of each claim's prominence threshold, > 0.
+    scale_ranges : sequence of (float, float)
+        Ranges of the placebo scales.
+    exclusions : array_like
+        Excluded bands of ``|ln s|``.
+    n_draws : int
+        Placebo scales per test (the grid runs many tests: fewer than :func:`match_claims_data`).
+    seed : int
+        Seed of the placebo scales (the same for every test).
+    merge_kmh : float
+        Merging distance of coincident minima [km/h].
+    alpha : float
+        Family-wise level of the verdicts.
+
+    Returns
+    -------
+    MatchSensitivity
+        Rows ordered by scale range, exclusion, prominence factor, window, claim.
+
+    Raises
+    ------
+    TypeError
+        If ``scale_ranges`` is not a sequence of pairs, or a value has the wrong type.
+    ValueError
+        If a grid is empty or holds a value outside its domain, or ``alpha`` is not in (0, 1).
+
+    Examples
+    --------
+    >>> import railride as rr
+    >>> from railride.figures import trust as ft
+    >>> s = ft.match_sensitivity_data(rr.PAPER_VEHICLE, windows_kmh=[2.0, 4.0], prominence_factors=[1.0],
+    ...                               n_draws=200)
+    >>> len(s.claim), s.summary()["settings"]
+    (10, [2, 2, 2, 2, 2])
+    """
+    alpha = _alpha(alpha)
+    if isinstance(scale_ranges, (str, bytes)) or not isinstance(scale_ranges, (tuple, list)) or not scale_ranges:
+        raise TypeError(f"scale_ranges must be a non-empty sequence of (lower, upper) pairs, got {scale_ranges!r}")
+    factors = _grid("prominence_factors", prominence_factors)
+    from railride._checks import real_array
+
+    excl = [float(x) for x in np.atleast_1d(real_array("exclusions", exclusions, "")).ravel()]
+    claims = _match_claims(vehicle, track)
+    window_sets = [[c.window_kmh for c in claims]]
+    if windows_kmh is not None:
+        window_sets = [[w] * len(claims) for w in _grid("windows_kmh", windows_kmh)]
+    rows: dict[str, list] = {
+        name: []
+        for name in (
+            "claim",
+            "window_kmh",
+            "prominence_factor",
+            "scale_range",
+            "exclusion",
+            "m",
+            "k",
+            "p_placebo",
+            "p_holm",
+        )
+    }
+    for scale_range in scale_ranges:
+        for x in excl:
+            for factor in factors:
+                minima = [c.minima(factor, merge_kmh) for c in claims]
+                for windows in window_sets:
+                    tests = _test_claims(
+                        vehicle,
+                        claims,
+                        minima,
+                        windows,
+                        scale_range=scale_range,
+                        exclusion=x,
+                        n_draws=n_draws,
+                        seed=seed,
+                    )
+                    p = [t.p_value for t in tests]
+                    for c, w, t, q in zip(claims, windows, tests, evidence.holm_adjust(p), strict=True):
+                        for name, value in (
+                            ("claim", c.name),
+                            ("window_kmh", w),
+                            ("prominence_factor", factor),
+                            ("scale_range", tuple(t.scale_range)),
+                            ("exclusion", t.exclusion),
+                            ("m", t.m),
+                            ("k", t.k),
+                            ("p_placebo", t.p_value),
+                            ("p_holm", float(q)),
+                        ):
+                            rows[name].append(value)
+    return MatchSensitivity(**rows, alpha=alpha, n_draws=int(n_draws), seed=int(seed))
+
+
+@dataclass(frozen=True)
+class PlaceboDistribution:
+    """The placebo distribution of one claim: how often a wrong scale gives each number of matches.
+
+    Attributes
+    ----------
+    claim : str
+        The claim.
+    m, k : int
+        Minima, and matches at the true scale.
+    count : ndarray of int, shape (m + 1,)
+        The possible numbers of matches, 0 to ``m``.
+    share : ndarray, shape (m + 1,)
+        Share of the placebo scales giving each count (sums to 1).
+    p_value : float
+        The claim's placebo p-value.
+    n_draws : int
+        Number of placebo scales.
+    window_kmh : float
+        Window of a match [km/h].
+
+    Examples
+    --------
+    >>> import railride as rr
+    >>> from railride.figures import trust as ft
+    >>> d = ft.placebo_distribution_data(ft.match_claims_data(rr.PAPER_VEHICLE, n_draws=500), 0)
+    >>> d.count.tolist(), d.k
+    ([0, 1, 2, 3, 4, 5], 5)
+    """
+
+    claim: str
+    m: int
+    k: int
+    count: NDArray[np.int64]
+    share: NDArray[np.float64]
+    p_value: float
+    n_draws: int
+    window_kmh: float
+
+
+def placebo_distribution_data(claims: MatchClaims, claim: int | str = 0) -> PlaceboDistribution:
+    """The placebo distribution of one claim of :func:`match_claims_data`, for a figure.
+
+    Parameters
+    ----------
+    claims : MatchClaims
+        From :func:`match_claims_data`.
+    claim : int or str
+        Position of the claim in ``claims.claim``, or the claim itself.
+
+    Returns
+    -------
+    PlaceboDistribution
+
+    Raises
+    ------
+    TypeError
+        If ``claims`` is not a MatchClaims or ``claim`` is neither an int nor a str.
+    ValueError
+        If there is no such claim.
+
+    Examples
+    --------
+    >>> import railride as rr
+    >>> from railride.figures import trust as ft
+    >>> c = ft.match_claims_data(rr.PAPER_VEHICLE, n_draws=500)
+    >>> d = ft.placebo_distribution_data(c, c.claim[-1])
+    >>> d.m, d.k, round(float(d.share.sum()), 12)
+    (11, 9, 1.0)
+    """
+    if not isinstance(claims, MatchClaims):
+        raise TypeError(f"claims must be a MatchClaims (from match_claims_data), got {type(claims).__name__}")
+    if isinstance(claim, str):
+        if claim not in claims.claim:
+            raise ValueError(f"no claim {claim!r}; the claims are {claims.claim}")
+        i = claims.claim.index(claim)
+    elif isinstance(claim, (int, np.integer)) and not isinstance(claim, (bool, np.bool_)):
+        if not -len(claims.claim) <= claim < len(claims.claim):
+            raise ValueError(f"claim must be a position from 0 to {len(claims.claim) - 1}, got {claim}")
+        i = int(claim) % len(claims.claim)
+    else:
+        raise TypeError(f"claim must be a position (int) or a claim (str), got {type(claim).__name__} {claim!r}")
+    t = claims.tests[i]
+    counts = np.bincount(t.k_placebo, minlength=t.m + 1)
+    return PlaceboDistribution(
+        claim=claims.claim[i],
+        m=t.m,
+        k=t.k,
+        count=np.arange(t.m + 1),
+        share=counts / t.n_draws,
+        p_value=t.p_value,
+        n_draws=t.n_draws,
+        window_kmh=t.window_kmh,
+    )
+
+
+@dataclass(frozen=True, eq=False)
+class PlaceboPlot:
+    """What :func:`plot_placebo_distribution` drew.
+
+    Attributes
+    ----------
+    ax : matplotlib.axes.Axes
+        The axes drawn into.
+    bars : matplotlib.container.BarContainer
+        One bar per number of matches (the placebo distribution).
+    observed : matplotlib.lines.Line2D
+        The vertical line at the observed number of matches.
+
+    Examples
+    --------
+    >>> import matplotlib.pyplot as plt, railride as rr
+    >>> from railride.figures import trust as ft
+    >>> d = ft.placebo_distribution_data(ft.match_claims_data(rr.PAPER_VEHICLE, n_draws=200), 1)
+    >>> drawn = ft.plot_placebo_distribution(d)
+    >>> len(drawn.bars), drawn.observed.get_xdata()[0]
+    (6, 2)
+    >>> plt.close(drawn.ax.figure)
+    """
+
+    ax: object
+    bars: object
+    observed: object
+
+
+def plot_placebo_distribution(data: PlaceboDistribution, *, ax=None) -> PlaceboPlot:
+    """Bars: the share of placebo scales giving each number of matches; a line: the number at the true scale.
+
+    Draws into ``ax`` if given (python-control's pattern: a figure of several
+    claims passes one axes each); otherwise into a new figure in the house style.
+    No global style is changed.
+
+    Parameters
+    ----------
+    data : PlaceboDistribution
+        From :func:`placebo_distribution_data`.
+    ax : matplotlib.axes.Axes, optional
+        The axes to draw into.
+
+    Returns
+    -------
+    PlaceboPlot
+        The axes, the bars and the line drawn.
+
+    Examples
+    --------
+    >>> import matplotlib.pyplot as plt, railride as rr
+    >>> from railride.figures import trust as ft
+    >>> c = ft.match_claims_data(rr.PAPER_VEHICLE, n_draws=200)
+    >>> fig, axes = plt.subplots(1, 2)
+    >>> drawn = [ft.plot_placebo_distribution(ft.placebo_distribution_data(c, i), ax=a) for i, a in enumerate(axes)]
+    >>> drawn[1].ax is axes[1], drawn[1].ax.get_xlabel()
+    (True, 'minima within 2 km/h of a scaled prediction')
+    >>> plt.close(fig)
+    """
+    from railride.formatting import fixed, sig
+    from railride.plotting import house_style
+
+    if ax is None:
+        with house_style():
+            _, ax = paper_figure("trust-placebo", figsize=(5.0, 3.2))
+    bars = ax.bar(data.count, data.share, width=0.8, color="0.65", label=f"{data.n_draws} placebo scales")
+    observed = ax.axvline(
+        data.k, color="#c0392b", lw=2.0, label=f"true scale: {data.k} of {data.m} (p = {sig(data.p_value, 2)})"
+    )
+    ax.set_xlim(-0.6, data.m + 0.6)
+    ax.set_ylim(0.0, 1.45 * float(data.share.max()))  # head room for the legend
+    ax.set_xlabel(f"minima within {fixed(data.window_kmh, 0)} km/h of a scaled prediction")
+    ax.set_ylabel("share of placebo scales")
+    ax.set_title(data.claim, fontsize=9)
+    ax.legend(loc="upper left", fontsize=8, frameon=True, framealpha=0.9)
+    return PlaceboPlot(ax, bars, observed)
 
 
 @dataclass(frozen=True)
