@@ -36,9 +36,10 @@ The parameters and why (the trust chapter shows how each verdict moves with them
   :data:`PLACEBO_SCALE_RANGE`, half an octave either side of 1. It must stay
   inside the octave: the combined lattice ``{4 a f / j}`` scaled by 2 contains
   the lattice itself (``8 a f / 2j = 4 a f / j``), so ``s = 1/2`` and ``s = 2``
-  are harmonics, not placebos. Within half an octave the lowest-order harmonic is
-  ``s = 4/3`` (a quarter of the predictions coincide), and the density of the
-  predictions in the range changes by at most ``±41 %``.
+  are harmonics, not placebos. Within half an octave the lowest-order harmonics
+  are ``s = 3/4`` and ``4/3`` (a third and a quarter of the scaled predictions
+  fall on true ones), and the density of the predictions in the range changes by
+  a factor between 0.71 and 1.41.
 * scales within :data:`PLACEBO_EXCLUSION` of 1 (``|ln s| <= 0.03``) are left
   out: a 3 % scale moves a prediction at 100 km/h by 3 km/h, one window, so
   closer placebos reproduce the true predictions inside the window over most of

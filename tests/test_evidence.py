@@ -140,6 +140,18 @@ def test_placebo_counts_of_a_small_case_by_hand():
     np.testing.assert_array_equal(placebo_counts([100.0, 205.0], [95.0, 200.0], 3.0, s), [0, 1, 2, 1, 0])
 
 
+def test_the_octave_maps_the_filtering_lattice_onto_itself_so_it_is_no_placebo():
+    # the module's reason to keep the scales inside (1/2, 2): {4 a f / j} scaled by 2 holds it, by 1/2 lies in it
+    rng = np.random.default_rng(12)
+    v = _all_velocities([1.53], 400)
+    for _ in range(20):
+        x = rng.uniform(20.0, 250.0, 8)
+        k_half, k_one, k_two = placebo_counts(x, v, 2.0, [0.5, 1.0, 2.0])
+        assert k_half <= k_one <= k_two
+    on_lattice = v[(v > 20.0) & (v < 250.0)]
+    assert placebo_counts(on_lattice, v, 1e-9, [2.0])[0] == on_lattice.size
+
+
 def _log_cdf(t, lo, hi, x):
     """CDF of ln s, uniform on [ln lo, -x) and (x, ln hi]."""
     a, b = np.log(lo), np.log(hi)

@@ -36,6 +36,8 @@ __all__ = [
     "index_comparison_summary",
     "MatchClaims",
     "match_claims_data",
+    "SENSITIVITY_SCALE_RANGES",
+    "SENSITIVITY_EXCLUSIONS",
     "MatchSensitivity",
     "match_sensitivity_data",
     "PlaceboDistribution",
@@ -899,6 +901,15 @@ def match_claims_data(
     )
 
 
+SENSITIVITY_SCALE_RANGES = ((0.8, 1.25), evidence.PLACEBO_SCALE_RANGE, (0.6, 1 / 0.6), (0.5, 2.0))
+"""Placebo scale ranges for :func:`match_sensitivity_data`: narrower and wider than the default, up to the octave
+(``0.5–2``, where the harmonics ``s = 1/2, 2`` of the filtering lattice enter)."""
+
+SENSITIVITY_EXCLUSIONS = (0.0, 0.01, 0.03, 0.1)
+"""Excluded bands ``|ln s| <=`` for :func:`match_sensitivity_data`: none, a third of the default, the default, and
+three times it."""
+
+
 @dataclass(frozen=True)
 class MatchSensitivity:
     """The match claims' verdicts over a grid of windows, prominence thresholds and placebo settings.
@@ -1050,8 +1061,9 @@ def match_sensitivity_data(
     at the curves; this shows whether the verdicts depend on them. The default grid
     is every window from 1 to 5 km/h (the same for all claims) and each claim's
     threshold divided and multiplied by 3, with the default placebo settings; pass
-    ``windows_kmh=None`` (each claim's own window) with several ``scale_ranges`` and
-    ``exclusions`` to show what the placebo settings do instead.
+    ``windows_kmh=None`` (each claim's own window), ``prominence_factors=[1.0]``,
+    ``scale_ranges=SENSITIVITY_SCALE_RANGES`` and ``exclusions=SENSITIVITY_EXCLUSIONS``
+    to show what the placebo settings do instead.
 
     Parameters
     ----------
