@@ -27,8 +27,10 @@ exceptional among the ``k(s)``. The p-value is ``(#{k(s_i) >= k(1)} + 1) / (n + 
 over ``n`` seeded draws ``s_i``, the usual Monte Carlo form, which is never zero.
 The null hypothesis is that the minima do not know the true scale: the true
 ``s = 1`` is one more placebo. A simulation in the tests draws minima that crowd
-like the predictions but at an unrelated scale and checks that the p-values are
-uniform (and that the uniform null's are not).
+like the predictions but at an unrelated scale (400 claims of 10 minima at 8 Hz):
+the placebo test rejects at most at the stated rate (ties in ``k`` count against
+the claim, which makes it conservative; with the ties split at random its
+p-values are uniform), the uniform null rejects about 40 % of them at 0.05.
 
 The parameters and why (the trust chapter shows how each verdict moves with them):
 

@@ -196,6 +196,14 @@ def test_placebo_p_value_converges_to_the_exact_share_of_placebo_scales():
     assert abs(t.p_value - exact) < 5 * np.sqrt(exact * (1 - exact) / t.n_draws) + 1 / t.n_draws
 
 
+def test_minima_on_every_other_filtering_velocity_are_a_match_not_chance():
+    # R = 1/2 in the null simulation: minima at half the filtering velocities lie on the even-order ones
+    v = velocities_in_range(V, [8.0], (40.0, 500.0))
+    minima = 0.5 * v[(0.5 * v > 20.0) & (0.5 * v < 250.0)]
+    t = placebo_test(V, [8.0], minima, 2.0, n_draws=2000)
+    assert t.k == t.m and t.p_value < 0.01
+
+
 def test_minima_at_the_true_predictions_where_they_are_sparse_give_a_small_p():
     # power: one minimum within 0.3 km/h of each filtering velocity at 1.17 and 1.53 Hz above 45 km/h
     v = velocities_in_range(V, [1.17, 1.53], (45.0, 250.0))
@@ -205,9 +213,16 @@ def test_minima_at_the_true_predictions_where_they_are_sparse_give_a_small_p():
 
 
 def _crowded_null_minima(rng, m=10, f_hz=8.0):
-    """Minima that crowd like the predictions but at an unrelated scale R (log-uniform on [1/4, 4]), jittered."""
-    r = np.exp(rng.uniform(np.log(0.25), np.log(4.0)))
-    pool = r * _all_velocities([f_hz], 400)
+    """Minima that crowd like the predictions but at an unrelated scale R (log-uniform on [1/4, 4]), jittered.
+
+    R within 3 % of 1, 1/2, 1/3 or 1/4 is redrawn: the minima would then lie on the filtering velocities or on
+    every q-th of them (R / q times the lattice {4 a f / j} is part of it), the claim would be true, not the null.
+    """
+    while True:
+        ln_r = rng.uniform(np.log(0.25), np.log(4.0))
+        if min(abs(ln_r + np.log(q)) for q in (1, 2, 3, 4)) > 0.03:
+            break
+    pool = np.exp(ln_r) * _all_velocities([f_hz], 400)
     pool = pool[(pool > 21.0) & (pool < 249.0)]
     pick = rng.choice(pool, size=min(m, pool.size), replace=False, p=pool / pool.sum())
     return np.clip(pick + rng.normal(0.0, 0.3, pick.size), 20.0, 250.0)
@@ -229,7 +244,7 @@ def crowded_null():
     return np.array(p), np.array(p_rand), np.array(p_uniform)
 
 
-@pytest.mark.parametrize("alpha", [0.05, 0.1, 0.2, 0.5])
+@pytest.mark.parametrize("alpha", [0.01, 0.05, 0.1, 0.2, 0.5])
 def test_under_the_null_the_placebo_test_rejects_at_most_at_the_stated_rate(crowded_null, alpha):
     p, _, _ = crowded_null
     assert np.mean(p <= alpha) <= alpha + 3 * np.sqrt(alpha * (1 - alpha) / p.size)
