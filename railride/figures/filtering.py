@@ -629,8 +629,8 @@ def plot_fig07(data: FilteringVelocityData, *, ax=None):
     Examples
     --------
     >>> fig = plot_fig07(fig07_data(PAPER_VEHICLE))
-    >>> [ax.get_title() for ax in fig.axes]
-    ['(a) eq. (28): bounce', '(b) eq. (29): pitch']
+    >>> [ax.get_title("left") for ax in fig.axes]
+    ['(a) eq. (28): bounce of the bogie planes', '(b) eq. (29): pitch of the bogie planes']
     """
     return _plot_velocities(7, data, ax)
 
