@@ -113,8 +113,9 @@ def test_each_figure_is_registered_plots_labelled_axes_and_writes_a_csv(key, tmp
     fig = figure.plot(data)
     assert fig.railride_paper_figure == str(int(key[3:]))
     assert len(fig.axes) == 2
-    for ax in fig.axes:
-        assert ax.get_xlabel() and ax.get_title()
+    for ax in fig.axes:  # stacked panels share the speed axis: its label is on the lowest
+        assert ax.get_title() or ax.get_title("left")
+        assert ax.get_xlabel() or (key in ("fig07", "fig08") and ax is not fig.axes[-1])
     assert fig.get_figwidth() <= 7.0
     write_csv(data.columns(), tmp_path / f"{key}.csv")
     assert (tmp_path / f"{key}.csv").read_text().count("\n") > 1
