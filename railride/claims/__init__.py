@@ -29,11 +29,14 @@ from railride.claims.base import (
     all_claims,
     claim,
     claim_function,
+    columns,
     evaluate,
     get_claim,
     judge,
     paper_value,
+    records,
     summary,
+    text_table,
 )
 
 __all__ = [
@@ -51,9 +54,12 @@ __all__ = [
     "all_claims",
     "claim",
     "claim_function",
+    "columns",
     "evaluate",
     "get_claim",
     "judge",
     "paper_value",
+    "records",
     "summary",
+    "text_table",
 ]

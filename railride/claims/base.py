@@ -65,6 +65,9 @@ __all__ = [
     "evaluate",
     "paper_value",
     "summary",
+    "columns",
+    "records",
+    "text_table",
 ]
 
 CHAPTERS = ("model", "comfort", "filtering", "results")
@@ -740,3 +743,109 @@ def summary(verdicts: Iterable[Verdict]) -> str:
     if n_na:
         text += f"; {n_na} about the vehicle of Table 1 do not apply"
     return text
+
+
+def columns(verdicts: Iterable[Verdict]) -> dict[str, list[str]]:
+    """The verdicts as table columns (``railride reproduce``'s ``claims.csv`` and ``claims.md``).
+
+    Parameters
+    ----------
+    verdicts : iterable of Verdict
+
+    Returns
+    -------
+    dict of str to list of str
+        Columns ``id, section, where in the paper, claim, paper, ours, verdict, note``.
+
+    Examples
+    --------
+    >>> cols = columns(evaluate(ids=["f-bounce"]))
+    >>> cols["ours"], cols["verdict"]
+    (['1.175 Hz'], ['holds within the tolerance; +0.4 % from the paper'])
+    """
+    vs = list(verdicts)
+    return {
+        "id": [v.claim.id for v in vs],
+        "section": [str(v.claim.section) for v in vs],
+        "where in the paper": [v.claim.where for v in vs],
+        "claim": [v.claim.statement for v in vs],
+        "paper": [v.paper for v in vs],
+        "ours": [v.ours for v in vs],
+        "verdict": [v.text for v in vs],
+        "note": [v.note for v in vs],
+    }
+
+
+def records(verdicts: Iterable[Verdict]) -> list[dict[str, Any]]:
+    """The verdicts as plain records for JSON: every field of the claim, our value and the verdict.
+
+    Parameters
+    ----------
+    verdicts : iterable of Verdict
+
+    Returns
+    -------
+    list of dict
+        One dict per verdict; numbers are floats (or ``None``), never NaN.
+
+    Examples
+    --------
+    >>> r = records(evaluate(ids=["v-eq30-pitch"]))[0]
+    >>> r["status"], r["paper"], round(r["ours"], 1), r["unit"]
+    ('does not hold', 65.0, 69.8, 'km/h')
+    """
+    out = []
+    for v in verdicts:
+        c = v.claim
+        out.append(
+            {
+                "id": c.id,
+                "section": c.section,
+                "where": c.where,
+                "statement": c.statement,
+                "computed": c.computed,
+                "criterion": c.rule,
+                "applies": "any vehicle" if c.applies == "any" else "the vehicle of Table 1",
+                "paper": c.paper,
+                "unit": c.unit,
+                "ours": v.finding.value,
+                "shown": v.ours,
+                "status": v.status,
+                "verdict": v.text,
+                "deviation": v.deviation,
+                "note": v.note,
+                "assumes": c.assumes,
+            }
+        )
+    return out
+
+
+def text_table(verdicts: Iterable[Verdict], width: int = 100) -> str:
+    """The verdicts as a plain-text table for a terminal: id, paper, ours and the verdict, one line each.
+
+    Parameters
+    ----------
+    verdicts : iterable of Verdict
+    width : int
+        Longest line [characters]; a long verdict is cut with '…'.
+
+    Returns
+    -------
+    str
+
+    Examples
+    --------
+    >>> print(text_table(evaluate(ids=["f-bounce", "v-eq30-pitch"]), width=80))
+    claim            paper     ours       verdict
+    f-bounce         1.17 Hz   1.175 Hz   holds within the tolerance; +0.4 % from t…
+    v-eq30-pitch     65 km/h   69.8 km/h  does not hold; +7.3 % from the paper; eq.…
+    """
+    vs = list(verdicts)
+    rows = [("claim", "paper", "ours", "verdict")] + [(v.claim.id, v.paper, v.ours, v.text) for v in vs]
+    w = [max(len(r[i]) for r in rows) for i in range(3)]
+    w[0] = max(w[0], 16)
+    lines = []
+    for r in rows:
+        line = f"{r[0]:<{w[0]}} {r[1]:<{w[1]}}   {r[2]:<{w[2]}}  {r[3]}"
+        lines.append(line if len(line) <= width else line[: width - 1] + "…")
+    return "\n".join(line.rstrip() for line in lines)
