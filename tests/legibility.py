@@ -93,7 +93,8 @@ def all_texts(fig: Figure) -> list[Text]:
         if legend is not None and legend.get_visible():
             out += [*legend.get_texts(), legend.get_title()]
     out += [t for lg in fig.legends if lg.get_visible() for t in (*lg.get_texts(), lg.get_title())]
-    return [t for t in out if _visible_text(t)]
+    unique = {id(t): t for t in out}  # fig.suptitle is also one of fig.texts: each text once
+    return [t for t in unique.values() if _visible_text(t)]
 
 
 def _texts(fig: Figure, renderer) -> list[Item]:
