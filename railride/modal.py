@@ -36,19 +36,23 @@ class Mode:
     shape : ndarray of complex, shape (7,)
         Displacement part of the eigenvector, largest entry scaled to 1
         (coordinates in the order of :data:`railride.DOF_NAMES`).
+    energy_share : float
+        Share of the mode's kinetic energy, ``M_ii |shape_i|²``, in the motion it is named after
+        (for a bogie mode, in that motion of both bogies), between 0 and 1.
 
     Examples
     --------
     >>> import railride as rr
     >>> m = rr.modes(rr.PAPER_VEHICLE)[0]
-    >>> m.name, round(m.frequency_hz, 3), round(m.damping_ratio, 3)
-    ('carbody bounce', 1.175, 0.09)
+    >>> m.name, round(m.frequency_hz, 3), round(m.damping_ratio, 3), round(m.energy_share, 3)
+    ('carbody bounce', 1.175, 0.09, 0.991)
     """
 
     name: str
     frequency_hz: float
     damping_ratio: float
     shape: NDArray[np.complex128]
+    energy_share: float
 
 
 def _mac(a: NDArray[np.complex128], b: NDArray[np.complex128]) -> float:
@@ -145,23 +149,24 @@ def modes(vehicle: Vehicle) -> tuple[Mode, ...]:
     share /= share.sum(axis=1, keepdims=True)
     rows, cols = linear_sum_assignment(-share[:, list(_SLOTS)])
     result = []
-    pairs: dict[str, list[tuple[float, float, float, NDArray[np.complex128]]]] = {}
+    pairs: dict[str, list[tuple[float, float, float, NDArray[np.complex128], float]]] = {}
     for r, c in zip(rows, cols, strict=True):
         wn, zeta, shape = found[r]
         shape = shape / shape[np.argmax(np.abs(shape))]
         kind = _KINDS[_SLOTS[c]]
+        named = float(share[r, _SLOTS[c]])
         if kind.startswith("bogie"):
             front, rear = (3, 5) if kind == "bogie bounce" else (4, 6)
             # +1: front and rear bogie move together, -1: against each other
             phase = (shape[front] * np.conj(shape[rear])).real / max(abs(shape[front]) * abs(shape[rear]), 1e-300)
-            pairs.setdefault(kind, []).append((phase, wn, zeta, shape))
+            pairs.setdefault(kind, []).append((phase, wn, zeta, shape, named))
         else:
-            result.append(Mode(kind, float(wn / (2 * np.pi)), float(zeta), shape))
+            result.append(Mode(kind, float(wn / (2 * np.pi)), float(zeta), shape, named))
     for kind, members in pairs.items():
         # of the two modes of a kind, the more in-phase one is "in phase": the names stay distinct
         members.sort(key=lambda m: m[0], reverse=True)
-        for (_, wn, zeta, shape), label in zip(members, ("in phase", "anti-phase"), strict=True):
-            result.append(Mode(f"{kind}, {label}", float(wn / (2 * np.pi)), float(zeta), shape))
+        for (_, wn, zeta, shape, named), label in zip(members, ("in phase", "anti-phase"), strict=True):
+            result.append(Mode(f"{kind}, {label}", float(wn / (2 * np.pi)), float(zeta), shape, named))
     for m in result:
         _checks.finite_result(
             f"the frequency and damping ratio of mode {m.name!r}", [m.frequency_hz, m.damping_ratio], "this vehicle"

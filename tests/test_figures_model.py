@@ -76,14 +76,73 @@ def test_table1_of_another_vehicle_shows_its_values_beside_the_papers():
     assert cols["value"][same] == cols["Table 1"][same]
 
 
-def test_modes_columns_are_the_modes_of_the_vehicle():
+def test_modes_columns_are_the_modes_of_the_vehicle_at_the_precision_shown():
     cols = fm.modes_columns(STIFF)
     found = rr.modes(STIFF)
     assert cols["mode"] == [m.name for m in found]
-    assert cols["frequency_hz"] == sorted(cols["frequency_hz"])
-    assert dict(zip(cols["mode"], cols["frequency_hz"], strict=True))["carbody bending"] == pytest.approx(
-        rr.natural_frequencies(STIFF)["carbody bending"]
+    shown = [float(x) for x in cols["frequency (Hz)"]]
+    assert shown == sorted(shown)
+    bending = dict(zip(cols["mode"], shown, strict=True))["carbody bending"]
+    assert bending == pytest.approx(rr.natural_frequencies(STIFF)["carbody bending"], abs=5e-4)
+    assert all(0 < float(x) <= 100 for x in cols["kinetic energy in the named motion (%)"])
+
+
+def test_the_stiffness_table_is_k_of_eq17_in_mega_units_with_exact_zeros_shown_as_zero():
+    cols = fm.stiffness_columns(V)
+    k = rr.system_matrices(V).K
+    assert cols["K (10⁶ SI)"] == ["z_c", "θ_c", "T_c", "z_b1", "θ_b1", "z_b2", "θ_b2"]
+    # K[z_c, z_c] = 2 * 2k_zc = 2.4 MN/m (two bogies); K[theta_c, theta_b1] = 2k_xc h_c h_b = 4e6 * 1.3 * 0.2
+    assert cols["z_c"][0] == "2.400" and cols["θ_b1"][1] == "1.040"
+    assert cols["θ_c"][2] == "0.000"  # bounce-bending symmetric, pitch antisymmetric: zero in exact arithmetic
+    assert float(cols["T_c"][2]) == pytest.approx(k[2, 2] / 1e6, abs=5e-4)
+    assert not any(x.startswith("-0.000") for col in list(cols.values())[1:] for x in col)
+
+
+def test_the_ranges_are_the_accepted_ranges_in_the_units_of_table_1():
+    cols = fm.ranges_columns()
+    table1 = fm.table1_columns(V)
+    assert cols["symbol"] == table1["symbol"] and cols["unit"] == table1["unit"]
+    row = cols["symbol"].index("m_c")
+    lo, hi = rr.vehicle.PARAMETER_RANGES["carbody_mass"][:2]
+    assert (float(cols["lowest"][row]), float(cols["highest"][row])) == (lo / 1e3, hi / 1e3)  # 10³ kg
+    # every Table 1 value lies inside its range
+    for value, low, high in zip(table1["value"], cols["lowest"], cols["highest"], strict=True):
+        assert float(low) <= float(value) <= float(high)
+
+
+def test_the_errata_of_section_2_are_those_of_eqs_1_to_17():
+    cols = fm.errata_columns()
+    # read off data/errata.toml by hand: the departures at eqs. (2), (4), (11), (14)-(17); none of sections 3-4
+    assert sorted(cols["where"]) == sorted(
+        [
+            "eq. (11)",
+            "eq. (4), right-hand side",
+            "eq. (14)",
+            "eq. (15)",
+            "eq. (16)",
+            "eq. (17), text",
+            "eq. (2), units of A",
+        ]
     )
+    by_location = {e.location: e for e in rr.ERRATA}
+    assert cols["printed"][0] == by_location[cols["where"][0]].printed
+
+
+def test_the_damping_table_shows_the_sweep_and_the_gap_between_the_bogie_points():
+    from railride.sensitivity import comfort_sweep
+
+    sweep = comfort_sweep(V, "bending_damping_ratio", [0.01, 0.03])
+    cols = fm.damping_columns(sweep)
+    assert cols["ζ_c (%)"] == ["1.0", "3.0"]
+    b1, b2 = sweep.n_mv[0, 1], sweep.n_mv[0, 2]
+    assert cols["B2 above B1 (%)"][0] == f"{100 * (b2 / b1 - 1):.1f}"
+    with pytest.raises(ValueError, match="bending_damping_ratio"):
+        fm.damping_columns(comfort_sweep(V, "carbody_mass", [34e3]))
+
+
+def test_the_dimensions_table_is_the_drawing_in_metres():
+    cols = fm.dimensions_columns(fm.fig01_data(V))
+    assert dict(zip(cols["symbol"], cols["value (m)"], strict=True))["l_2"] == "3.50"
 
 
 @pytest.mark.parametrize("vehicle", [V, STIFF, HEAVY], ids=["paper", "stiff", "heavy"])
@@ -136,17 +195,9 @@ def test_plots_return_figures_with_labelled_axes():
         plt.close(fig)
 
 
-def test_moduli_consistency_follows_eq9_scaling():
-    c = fm.moduli_consistency(V)
-    assert c.ratio_eq9 == pytest.approx((10 / 7) ** 2, rel=1e-12)  # EI grows with f²
-    assert c.ei_8hz_eq9 == pytest.approx(rr.bending_stiffness_for(V, 8.0))
-    for f in (7.0, 10.0):
-        # the implied EI at 8 Hz, scaled back to f by (f/8)², is the paper's value
-        assert c.ei_8hz_implied[f] * (f / 8.0) ** 2 == pytest.approx(c.ei_paper[f], rel=1e-12)
-        assert c.mass_excess[f] == pytest.approx(c.ei_paper[f] / rr.bending_stiffness_for(V, f) - 1)
-
-
-@pytest.mark.parametrize("call", [fm.fig01_data, fm.table1_columns, fm.modes_columns, fm.mode_shapes_data])
+@pytest.mark.parametrize(
+    "call", [fm.fig01_data, fm.table1_columns, fm.modes_columns, fm.stiffness_columns, fm.mode_shapes_data]
+)
 def test_functions_of_the_vehicle_refuse_something_else(call):
     with pytest.raises(TypeError, match="vehicle"):
         call({"carbody_mass": 34e3})

@@ -1,11 +1,15 @@
 """Figures and tables of the book's model chapter (compute/plot pairs, see :mod:`railride.figures.base`).
 
-* Fig. 1, the model drawn from the vehicle's geometry: :func:`fig01_data` / :func:`plot_fig01`;
-* Table 1, the vehicle's parameters: :func:`table1_columns`;
-* the book's own: the seven modes (:func:`modes_columns`), the carbody's deflection in its three
-  modes (:func:`mode_shapes_data` / :func:`plot_mode_shapes`), the track spectrum of eqs. (2)–(3)
-  (:func:`track_psd_data` / :func:`plot_track_psd`) and the consistency of the paper's bending moduli
-  with eq. (9) (:func:`moduli_consistency`).
+* Fig. 1, the model drawn from the vehicle's geometry: :func:`fig01_data` / :func:`plot_fig01`, and its
+  dimensions as a table (:func:`dimensions_columns`);
+* Table 1, the vehicle's parameters: :func:`table1_columns`, with the ranges the library accepts in the
+  same units (:func:`ranges_columns`);
+* the book's own: the stiffness matrix of eq. (17) (:func:`stiffness_columns`), the seven modes
+  (:func:`modes_columns`), the carbody's deflection in its three modes (:func:`mode_shapes_data` /
+  :func:`plot_mode_shapes`) and the track spectrum of eqs. (2)–(3) (:func:`track_psd_data` /
+  :func:`plot_track_psd`).
+
+The tables are for the book: human headers with units, values formatted at the precision they mean.
 """
 
 from __future__ import annotations
@@ -16,30 +20,35 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from railride import paper
-from railride.beam import bending_stiffness_for, mode_shape
+from railride import formatting, paper
+from railride.beam import mode_shape
 from railride.figures.base import PaperFigure
 from railride.modal import modes
-from railride.model import output_vectors, point_output_vectors
-from railride.plotting import POINT_COLORS, paper_figure, styled
+from railride.model import output_vectors, point_output_vectors, system_matrices
+from railride.plotting import MIN_FONT_PT, POINT_COLORS, paper_figure, styled
+from railride.sensitivity import ComfortSweep
 from railride.track import OMEGA_C, OMEGA_R, TRACK_QUALITY, spatial_psd, track_psd
-from railride.vehicle import PAPER_VEHICLE, Vehicle, checked_vehicle
+from railride.vehicle import PAPER_VEHICLE, PARAMETER_RANGES, Vehicle, checked_vehicle
 
 __all__ = [
     "FIGURES",
+    "BOOK_FIGURES",
     "Fig01Data",
     "fig01_data",
     "plot_fig01",
+    "dimensions_columns",
     "table1_columns",
+    "ranges_columns",
+    "errata_columns",
+    "stiffness_columns",
     "modes_columns",
+    "damping_columns",
     "ModeShapesData",
     "mode_shapes_data",
     "plot_mode_shapes",
     "TrackPsdData",
     "track_psd_data",
     "plot_track_psd",
-    "ModuliConsistency",
-    "moduli_consistency",
 ]
 
 
@@ -165,7 +174,8 @@ def fig01_data(vehicle: Vehicle, n_points: int = 201) -> Fig01Data:
 
 _ASPECT = 2.2  # one vertical drawing unit is shown as long as 2.2 m along the vehicle
 _INK, _COORD, _INPUT, _BEND = "k", "#1f5a99", "#c0392b", "#8e44ad"
-_FS = 9  # font size of every label [pt]
+_CARBODY_FILL, _BOGIE_FILL = "#e8eef6", "#f4f4f4"
+_FS = MIN_FONT_PT  # font size of the smallest labels [pt]: legible on a phone
 
 
 def _spring(ax, p0, p1, n=5, width=0.22, lead=0.1):
@@ -231,8 +241,11 @@ def _up_arrow(ax, x, y0, y1, label, color, side=1, label_y=None):
     )
 
 
-def _pitch_arrow(ax, x, y, label, r=0.7):
-    """Counter-clockwise arc: a positive pitch lifts the front (the right-hand end)."""
+def _pitch_arrow(ax, x, y, label, r=0.7, background="white"):
+    """Counter-clockwise arc: a positive pitch lifts the front (the right-hand end).
+
+    The label sits on a box of the body's own colour, so the lines of the drawing behind it stop short of it.
+    """
     from matplotlib.patches import Arc
 
     ax.add_patch(Arc((x, y), 2 * r, 2 * r / _ASPECT, theta1=-50, theta2=55, color=_COORD, lw=1.0))
@@ -243,7 +256,16 @@ def _pitch_arrow(ax, x, y, label, r=0.7):
         xytext=tip,
         arrowprops=dict(arrowstyle="-|>", lw=1.0, color=_COORD, shrinkA=0, shrinkB=0, mutation_scale=7),
     )
-    ax.text(x + r + 0.15, y, label, ha="left", va="center", fontsize=_FS + 1, color=_COORD)
+    ax.text(
+        x + r + 0.15,
+        y,
+        label,
+        ha="left",
+        va="center",
+        fontsize=_FS + 1,
+        color=_COORD,
+        bbox=dict(fc=background, ec="none", pad=0.4),
+    )
 
 
 @styled
@@ -303,7 +325,7 @@ def plot_fig01(data: Fig01Data, *, ax=None):
     # bogies, secondary vertical suspension, longitudinal element (on the inner side of each bogie)
     half = data.a_b + 0.5
     for i, (lb, inner) in enumerate(((l1, -1.0), (l2, +1.0)), start=1):
-        ax.add_patch(Rectangle((lb - half, y_bf[0]), 2 * half, y_bf[1] - y_bf[0], fc="#f4f4f4", ec=_INK, lw=0.9))
+        ax.add_patch(Rectangle((lb - half, y_bf[0]), 2 * half, y_bf[1] - y_bf[0], fc=_BOGIE_FILL, ec=_INK, lw=0.9))
         ax.plot(lb, y_b, "o", ms=3.5, mfc="white", mec=_INK)
         _spring(ax, (lb - 0.35, y_bf[1]), (lb - 0.35, y_cb[0]), n=4, width=0.3)
         _damper(ax, (lb + 0.35, y_bf[1]), (lb + 0.35, y_cb[0]), width=0.3)
@@ -315,19 +337,19 @@ def plot_fig01(data: Fig01Data, *, ax=None):
         _spring(ax, (xa, y_s + 0.09), (xb, y_s + 0.09), n=4, width=0.09, lead=0.2)
         _damper(ax, (xa, y_s - 0.09), (xb, y_s - 0.09), width=0.1)
         _up_arrow(ax, lb - inner * (half + 0.35), y_b - 0.1, y_b + 0.5, f"$z_{{b{i}}}$", _COORD, side=-inner)
-        _pitch_arrow(ax, lb, y_b, rf"$\theta_{{b{i}}}$", r=0.55)
+        _pitch_arrow(ax, lb, y_b, rf"$\theta_{{b{i}}}$", r=0.55, background=_BOGIE_FILL)
 
     # carbody: the beam, its medium fibre, the (exaggerated) first bending shape, coordinates, reference points
-    ax.add_patch(Rectangle((0, y_cb[0]), L, y_cb[1] - y_cb[0], fc="#e8eef6", ec=_INK, lw=1.0))
+    ax.add_patch(Rectangle((0, y_cb[0]), L, y_cb[1] - y_cb[0], fc=_CARBODY_FILL, ec=_INK, lw=1.0))
     ax.plot([0, L], [y_c, y_c], color="0.45", lw=0.6, ls="-.")
     ax.plot(data.x_m, y_c + 0.2 * data.bending_shape, color=_BEND, lw=1.0, ls="--")
     _up_arrow(ax, L / 2 - 1.6, y_c, y_cb[1] + 0.65, "$z_c$", _COORD, side=-1)
-    _pitch_arrow(ax, L / 2, y_c, r"$\theta_c$", r=1.0)
+    _pitch_arrow(ax, L / 2, y_c, r"$\theta_c$", r=1.0, background=_CARBODY_FILL)
     for name, xp in (("C", L / 2), ("B1", l1), ("B2", l2)):
         ax.plot(xp, y_c, "s", ms=4.5, color=POINT_COLORS[name], zorder=5)
         tex = name if len(name) == 1 else f"{name[0]}_{name[1]}"
-        ax.text(xp, y_cb[1] + 0.08, f"${tex}$", ha="center", va="bottom", fontsize=_FS + 2, color=POINT_COLORS[name])
-    ax.text(L / 2 + 3.5, y_cb[0] - 0.08, r"bending $X_c(x)\,T_c$", color=_BEND, fontsize=_FS, ha="center", va="top")
+        ax.text(xp, y_cb[1] + 0.2, f"${tex}$", ha="center", va="bottom", fontsize=_FS + 2, color=POINT_COLORS[name])
+    ax.text(L / 2 + 1.2, y_cb[0] - 0.16, r"bending $X_c T_c$", color=_BEND, fontsize=_FS, ha="left", va="top")
 
     # element labels on the rear bogie (Table 1 gives totals per bogie and per wheelset, hence the factor 2)
     ax.text(x_ws[2] + 0.55, (y_box + y_bf[0]) / 2, "$2k_{zb}$, $2c_{zb}$", ha="left", va="center", fontsize=_FS)
@@ -363,6 +385,33 @@ def plot_fig01(data: Fig01Data, *, ax=None):
     return fig
 
 
+def dimensions_columns(data: Fig01Data) -> dict[str, list[str]]:
+    """The dimensions behind the drawing of Fig. 1 as a table for the book (lengths in metres, 2 decimals).
+
+    Parameters
+    ----------
+    data : Fig01Data
+
+    Returns
+    -------
+    dict of str to list of str
+        ``dimension``, ``symbol``, ``value (m)``, ``measured from``: one row per dimension.
+
+    Examples
+    --------
+    >>> cols = dimensions_columns(fig01_data(PAPER_VEHICLE))
+    >>> list(cols), cols["value (m)"][2]
+    (['dimension', 'symbol', 'value (m)', 'measured from'], '22.50')
+    """
+    cols = data.columns()
+    return {
+        "dimension": cols["item"],
+        "symbol": cols["symbol"],
+        "value (m)": [formatting.fixed(x, 2) for x in cols["value_m"]],
+        "measured from": cols["measured_from"],
+    }
+
+
 # -- Table 1: the parameters ---------------------------------------------------------------------------------------
 
 # field -> symbol, quantity, display scale, display unit, note (presentation only; values come from the vehicle)
@@ -376,8 +425,8 @@ _TABLE1 = {
     "bogie_inertia": ("J_b", "bogie pitch inertia", 1e3, "10³ kg·m²", "per bogie"),
     "carbody_wheelbase": ("2a_c", "carbody wheelbase", 1.0, "m", ""),
     "bogie_wheelbase": ("2a_b", "bogie wheelbase", 1.0, "m", ""),
-    "h_carbody": ("h_c", "secondary suspension plane to carbody medium fibre", 1.0, "m", ""),
-    "h_bogie": ("h_b", "secondary suspension plane to bogie centre of gravity", 1.0, "m", ""),
+    "h_carbody": ("h_c", "suspension plane to carbody medium fibre", 1.0, "m", ""),
+    "h_bogie": ("h_b", "suspension plane to bogie centre of gravity", 1.0, "m", ""),
     "secondary_vertical_stiffness": ("2k_zc", "secondary vertical stiffness", 1e6, "MN/m", "per bogie, both sides"),
     "secondary_vertical_damping": ("2c_zc", "secondary vertical damping", 1e3, "kN·s/m", "per bogie, both sides"),
     "secondary_longitudinal_stiffness": (
@@ -447,8 +496,42 @@ def table1_columns(vehicle: Vehicle = PAPER_VEHICLE) -> dict[str, list[str]]:
 # -- the modes of the suspended vehicle ----------------------------------------------------------------------------
 
 
-def modes_columns(vehicle: Vehicle) -> dict[str, list]:
-    """The seven modes of the vehicle (:func:`railride.modes`) as table columns, by frequency.
+def ranges_columns() -> dict[str, list[str]]:
+    """The range the library accepts for each parameter of Table 1, in the units of :func:`table1_columns`.
+
+    The bounds are :data:`railride.vehicle.PARAMETER_RANGES` (SI there), scaled to the
+    unit in which Table 1 shows the parameter.
+
+    Returns
+    -------
+    dict of str to list of str
+        ``symbol``, ``lowest``, ``highest``, ``unit``, ``why these bounds``: one row per parameter, in the
+        order of Table 1.
+
+    Examples
+    --------
+    >>> cols = ranges_columns()
+    >>> cols["symbol"][0], cols["lowest"][0], cols["highest"][0], cols["unit"][0]
+    ('m_c', '5', '200', '10³ kg')
+    """
+    fields = list(_TABLE1)
+    scale = {f: _TABLE1[f][2] for f in fields}
+    return {
+        "symbol": [_TABLE1[f][0] for f in fields],
+        "lowest": [f"{PARAMETER_RANGES[f][0] / scale[f]:.4g}" for f in fields],
+        "highest": [f"{PARAMETER_RANGES[f][1] / scale[f]:.4g}" for f in fields],
+        "unit": [_TABLE1[f][3] for f in fields],
+        "why these bounds": [PARAMETER_RANGES[f][3] for f in fields],
+    }
+
+
+# -- eq. (17) and the modes of the suspended vehicle ---------------------------------------------------------------
+
+_DOF_LABELS = ("z_c", "θ_c", "T_c", "z_b1", "θ_b1", "z_b2", "θ_b2")
+
+
+def stiffness_columns(vehicle: Vehicle) -> dict[str, list[str]]:
+    """The stiffness matrix K of eq. (17) as a table, in 10⁶ SI units (N/m, N/rad, N·m/rad), 3 decimals.
 
     Parameters
     ----------
@@ -456,20 +539,121 @@ def modes_columns(vehicle: Vehicle) -> dict[str, list]:
 
     Returns
     -------
-    dict
-        ``mode`` (name), ``frequency_hz``, ``damping_ratio``.
+    dict of str to list of str
+        A first column naming the row's coordinate, then one column per coordinate
+        (:data:`railride.DOF_NAMES`, written with Greek letters).
+
+    Raises
+    ------
+    TypeError
+        If ``vehicle`` is not a :class:`~railride.Vehicle`.
+
+    Examples
+    --------
+    >>> cols = stiffness_columns(PAPER_VEHICLE)
+    >>> list(cols)[:3], cols["z_c"][0], cols["θ_b1"][1]
+    (['K (10⁶ SI)', 'z_c', 'θ_c'], '2.400', '1.040')
+    """
+    k = system_matrices(checked_vehicle("vehicle", vehicle)).K / 1e6
+    noise = 1e-9 * float(np.max(np.abs(k)))  # below this an entry is zero in exact arithmetic
+    cols = {"K (10⁶ SI)": list(_DOF_LABELS)}
+    cols |= {label: [formatting.fixed(x, 3, zero=noise) for x in k[:, j]] for j, label in enumerate(_DOF_LABELS)}
+    return cols
+
+
+def modes_columns(vehicle: Vehicle) -> dict[str, list[str]]:
+    """The seven modes of the vehicle (:func:`railride.modes`) as a table for the book, by frequency.
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+
+    Returns
+    -------
+    dict of str to list of str
+        ``mode``, ``frequency (Hz)`` (3 decimals), ``damping ratio (%)`` (1 decimal) and
+        ``kinetic energy in the named motion (%)`` (1 decimal).
+
+    Raises
+    ------
+    TypeError
+        If ``vehicle`` is not a :class:`~railride.Vehicle`.
 
     Examples
     --------
     >>> cols = modes_columns(PAPER_VEHICLE)
-    >>> cols["mode"][:2], round(cols["frequency_hz"][0], 2)
-    (['carbody bounce', 'carbody pitch'], 1.17)
+    >>> cols["mode"][:2], cols["frequency (Hz)"][0], cols["damping ratio (%)"][0]
+    (['carbody bounce', 'carbody pitch'], '1.175', '9.0')
     """
     found = modes(checked_vehicle("vehicle", vehicle))
     return {
         "mode": [m.name for m in found],
-        "frequency_hz": [m.frequency_hz for m in found],
-        "damping_ratio": [m.damping_ratio for m in found],
+        "frequency (Hz)": [formatting.fixed(m.frequency_hz, 3) for m in found],
+        "damping ratio (%)": [formatting.fixed(100 * m.damping_ratio, 1) for m in found],
+        "kinetic energy in the named motion (%)": [formatting.fixed(100 * m.energy_share, 1) for m in found],
+    }
+
+
+def errata_columns() -> dict[str, list[str]]:
+    """The departures from the printed equations of section 2 (eqs. 1–17) as a table for the book.
+
+    The rows of :data:`railride.ERRATA` whose location is one of eqs. (1)–(17).
+
+    Returns
+    -------
+    dict of str to list of str
+        ``where``, ``printed``, ``implemented``, ``why``.
+
+    Examples
+    --------
+    >>> errata_columns()["where"][:2]
+    ['eq. (11)', 'eq. (4), right-hand side']
+    """
+    import re
+
+    rows = [e for e in paper.ERRATA if (m := re.match(r"eq\. \((\d+)\)", e.location)) and int(m[1]) <= 17]
+    return {
+        "where": [e.location for e in rows],
+        "printed": [e.printed for e in rows],
+        "implemented": [e.implemented for e in rows],
+        "why": [e.evidence for e in rows],
+    }
+
+
+def damping_columns(sweep: ComfortSweep) -> dict[str, list[str]]:
+    """The comfort index against the bending damping ratio (a :func:`railride.sensitivity.comfort_sweep`).
+
+    Parameters
+    ----------
+    sweep : ComfortSweep
+        A sweep of ``bending_damping_ratio``.
+
+    Returns
+    -------
+    dict of str to list of str
+        ``ζ_c (%)``, ``N_MVZ at C``, ``at B1``, ``at B2`` (3 decimals) and ``B2 above B1 (%)`` (1 decimal).
+
+    Raises
+    ------
+    ValueError
+        If the sweep varies another field.
+
+    Examples
+    --------
+    >>> from railride.sensitivity import comfort_sweep
+    >>> cols = damping_columns(comfort_sweep(PAPER_VEHICLE, "bending_damping_ratio", [0.02]))
+    >>> cols["ζ_c (%)"], cols["N_MVZ at C"]
+    (['2.0'], ['1.921'])
+    """
+    if sweep.field != "bending_damping_ratio":
+        raise ValueError(f"the sweep must vary bending_damping_ratio, got {sweep.field!r}")
+    n = sweep.n_mv
+    return {
+        "ζ_c (%)": [formatting.fixed(100 * z, 1) for z in sweep.values],
+        "N_MVZ at C": [formatting.fixed(x, 3) for x in n[:, 0]],
+        "at B1": [formatting.fixed(x, 3) for x in n[:, 1]],
+        "at B2": [formatting.fixed(x, 3) for x in n[:, 2]],
+        "B2 above B1 (%)": [formatting.fixed(100 * (b2 / b1 - 1), 1) for b1, b2 in n[:, 1:]],
     }
 
 
@@ -756,83 +940,6 @@ def plot_track_psd(data: TrackPsdData, *, ax=None):
     ax_g.set_title("(b) seen by the vehicle, eq. (3)")
     ax_g.legend(loc="lower left")
     return fig
-
-
-# -- the paper's bending moduli ------------------------------------------------------------------------------------
-
-
-@dataclass(frozen=True)
-class ModuliConsistency:
-    """How the paper's bending moduli for 7 and 10 Hz (section 5) relate to eq. (9) and to Table 1.
-
-    Attributes
-    ----------
-    ei_paper : dict
-        Frequency [Hz] -> the paper's EI [N m²].
-    ei_eq9 : dict
-        Frequency [Hz] -> EI from eq. (9) for the vehicle's beam [N m²].
-    ratio_paper, ratio_eq9 : float
-        EI(10 Hz) / EI(7 Hz): the paper's, and eq. (9)'s ``(10/7)²``.
-    ei_8hz_implied : dict
-        Frequency [Hz] -> the EI for 8 Hz the paper's value at that frequency implies (eq. 9 scaling) [N m²].
-    ei_8hz_eq9 : float
-        EI for exactly 8 Hz from eq. (9) [N m²].
-    mass_excess : dict
-        Frequency [Hz] -> relative excess of mass per length over ``m_c / L_c`` that would give the paper's
-        EI at that frequency (eq. 9 fixes EI / rho).
-
-    Examples
-    --------
-    >>> c = moduli_consistency()
-    >>> c.ei_paper
-    {7.0: 2420000000.0, 10.0: 4930000000.0}
-    >>> {f: round(x, 3) for f, x in c.mass_excess.items()}  # both moduli imply about 5 % more mass per length
-    {7.0: 0.048, 10.0: 0.046}
-    """
-
-    ei_paper: dict[float, float]
-    ei_eq9: dict[float, float]
-    ratio_paper: float
-    ratio_eq9: float
-    ei_8hz_implied: dict[float, float]
-    ei_8hz_eq9: float
-    mass_excess: dict[float, float]
-
-
-def moduli_consistency(vehicle: Vehicle = PAPER_VEHICLE) -> ModuliConsistency:
-    """Compare the paper's EI for 7 and 10 Hz (published ids ``ei_7hz``, ``ei_10hz``) with eq. (9) for ``vehicle``.
-
-    The paper's values belong to the vehicle of Table 1; for another vehicle the
-    comparison is computed all the same but says nothing about the paper.
-
-    Parameters
-    ----------
-    vehicle : Vehicle
-
-    Returns
-    -------
-    ModuliConsistency
-
-    Examples
-    --------
-    >>> c = moduli_consistency()
-    >>> round(c.ratio_eq9, 4), round(c.ei_8hz_eq9 / 1e9, 3)
-    (2.0408, 3.016)
-    """
-    v = checked_vehicle("vehicle", vehicle)
-    by_id = {e.id: e.value for e in paper.published_values()}
-    ei_paper = {7.0: by_id["ei_7hz"], 10.0: by_id["ei_10hz"]}
-    ei_eq9 = {f: bending_stiffness_for(v, f) for f in ei_paper}
-    ei_8 = bending_stiffness_for(v, 8.0)
-    return ModuliConsistency(
-        ei_paper=ei_paper,
-        ei_eq9=ei_eq9,
-        ratio_paper=ei_paper[10.0] / ei_paper[7.0],
-        ratio_eq9=ei_eq9[10.0] / ei_eq9[7.0],
-        ei_8hz_implied={f: ei_8 * ei_paper[f] / ei_eq9[f] for f in ei_paper},
-        ei_8hz_eq9=ei_8,
-        mass_excess={f: ei_paper[f] / ei_eq9[f] - 1.0 for f in ei_paper},
-    )
 
 
 FIGURES: dict[str, PaperFigure] = {
