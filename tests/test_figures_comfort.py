@@ -7,6 +7,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pytest  # noqa: E402
+from matplotlib.backends.backend_agg import FigureCanvasAgg  # noqa: E402
 from scipy.stats import norm  # noqa: E402
 
 import railride as rr  # noqa: E402
@@ -18,6 +19,11 @@ from railride.weighting import PAPER_LITERAL_WB  # noqa: E402
 
 V = rr.PAPER_VEHICLE
 OTHER = V.replace(carbody_mass=40.8e3, bending_damping_ratio=0.03)
+ISSUE_13 = V.replace(  # issue 13's vehicle: a bounce too sharp for the uniform 0.04 Hz grid
+    carbody_mass=1.12 * V.carbody_mass,
+    carbody_inertia=1.12 * V.carbody_inertia,
+    secondary_vertical_damping=0.8 * V.secondary_vertical_damping,
+).with_bending_frequency(9.3)
 
 
 @pytest.fixture(autouse=True)
@@ -68,6 +74,19 @@ def test_fig03_band_follows_the_weighting_it_is_given():
     assert lit.peak.gain < std.peak.gain
 
 
+def test_fig03_shades_the_half_power_band_and_keeps_its_legend_above_the_data():
+    d = fc.fig03_data(V)
+    assert d.peak.fraction == pytest.approx(1 / np.sqrt(2))
+    lo, hi = d.peak.band_hz
+    np.testing.assert_allclose(rr.weighting_gain(np.array([lo, hi]), "ab") / d.peak.gain, 1 / np.sqrt(2), rtol=1e-9)
+    fig = fc.plot_fig03(d)
+    canvas = FigureCanvasAgg(fig)
+    canvas.draw()
+    renderer = canvas.get_renderer()
+    legend, axes = fig.legends[0].get_window_extent(renderer), fig.axes[0].get_window_extent(renderer)
+    assert legend.y0 >= axes.y1 - 1  # outside the axes, where no data is
+
+
 def test_fig02_and_fig03_are_registered_for_reproduce_under_the_paper_titles():
     for key, item in (("fig02", "fig-2"), ("fig03", "fig-3")):
         fig_def = PAPER_FIGURES[key]
@@ -81,7 +100,7 @@ def test_plots_have_the_expected_labelled_axes():
     assert len(fig2.axes) == 2 and all(ax.get_ylabel() for ax in fig2.axes)
     assert fig2.axes[1].get_xlabel() == "frequency f (Hz)" and fig2.axes[0].get_xscale() == "log"
     fig3 = fc.plot_fig03(fc.fig03_data(V))
-    assert len(fig3.axes) == 1 and fig3.axes[0].get_ylabel() and fig3.axes[0].get_legend() is not None
+    assert len(fig3.axes) == 1 and fig3.axes[0].get_ylabel() and len(fig3.legends) == 1
     assert fig2.get_size_inches()[0] == WIDTH_IN and fig3.get_size_inches()[0] == WIDTH_IN
 
 
@@ -135,8 +154,8 @@ def test_reference_points_sit_at_the_centre_and_above_the_bogie_pivots_with_the_
 def test_index_classes_give_each_point_its_index_and_its_class():
     ci = rr.comfort_index(OTHER, 180.0, "high")
     cols = fc.index_classes_columns(ci)
-    assert cols["N_MVZ"] == [ci.C, ci.B1, ci.B2]
-    assert cols["class"] == [rr.comfort_category(x) for x in cols["N_MVZ"]]
+    assert cols["N_MVZ, 180 km/h, high track"] == [ci.C, ci.B1, ci.B2]
+    assert cols["class (Table 2)"] == [rr.comfort_category(x) for x in (ci.C, ci.B1, ci.B2)]
     with pytest.raises(ValueError, match="single speed"):
         fc.index_classes_columns(rr.comfort_index(V, [100.0, 200.0]))
     with pytest.raises(TypeError, match="ComfortIndex"):
@@ -167,6 +186,40 @@ def test_grid_convergence_is_second_order_and_converged_at_the_default_spacing()
     assert np.all(change[:-1] / change[1:] > 3.0)
     assert change[1] < 0.05  # from the default to half of it: under 0.05 %
     assert list(g.columns())[:4] == ["df_hz", "N_MV_C_20kmh", "N_MV_B1_20kmh", "N_MV_B2_20kmh"]
+
+
+def test_grid_convergence_compares_the_uniform_grids_with_the_grid_comfort_index_builds_for_the_vehicle():
+    g = fc.grid_convergence(ISSUE_13, [20.0, 250.0], spacings_hz=[0.08, 0.04])
+    assert g.nodes.tolist() == [rr.comfort_grid(df_hz=0.08).size, rr.comfort_grid(df_hz=0.04).size]
+    assert g.vehicle_nodes == rr.comfort_grid(vehicle=ISSUE_13, speed_kmh=[20.0, 250.0]).size
+    ci = rr.comfort_index(ISSUE_13, [20.0, 250.0])
+    np.testing.assert_array_equal(g.vehicle_n_mv, np.stack([ci.C, ci.B1, ci.B2], axis=-1))
+    assert g.vehicle_change_pct() == pytest.approx(100 * np.abs(g.vehicle_n_mv / g.n_mv[-1] - 1).max())
+    table = g.table_columns()
+    assert table["grid"] == ["uniform, 0.08 Hz", "uniform, 0.04 Hz", "built for the vehicle"]
+    assert table["nodes"][-1] == str(g.vehicle_nodes)
+    assert len({len(c) for c in table.values()}) == 1
+
+
+@pytest.mark.parametrize(
+    "fn",
+    [
+        lambda v: fc.band_split_columns(v, 250.0, "low"),
+        lambda v: fc.weighted_psd_data(v, speed_kmh=250.0),
+        lambda v: fc.literal_reading_columns(v, 250.0),
+    ],
+    ids=["band_split", "weighted_psd", "literal_reading"],
+)
+def test_the_book_tables_solve_a_vehicle_that_comfort_index_accepts_on_the_grid_built_for_it(fn):
+    rr.comfort_index(ISSUE_13, 250.0)  # accepted by comfort_index ...
+    fn(ISSUE_13)  # ... and by the chapter's tables (a uniform grid would not resolve its bounce)
+    with pytest.raises(ValueError, match="does not resolve"):
+        rr.comfort_index(rr.point_transfer(ISSUE_13, rr.comfort_grid()), 250.0)
+
+
+def test_the_weighted_psd_is_on_the_grid_comfort_index_uses():
+    d = fc.weighted_psd_data(ISSUE_13, speed_kmh=250.0)
+    np.testing.assert_array_equal(d.f_hz, rr.comfort_grid(vehicle=ISSUE_13, speed_kmh=250.0))
 
 
 def test_grid_convergence_needs_two_spacings():

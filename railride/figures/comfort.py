@@ -15,8 +15,9 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from railride import paper
+from railride import formatting, paper
 from railride.beam import mode_shape
+from railride.claims.comfort import HALF_POWER, SENSITIVE_BAND_HZ
 from railride.comfort import (
     COMFORT_SCALE,
     DEFAULT_BANDS_HZ,
@@ -62,8 +63,9 @@ __all__ = [
     "default_grid_spacing",
 ]
 
-PAPER_SENSITIVE_RANGE_HZ = (4.0, 16.0)
-"""The range of frequencies where, in the paper's words (section 3), the body is most sensitive [Hz]."""
+PAPER_SENSITIVE_RANGE_HZ = SENSITIVE_BAND_HZ
+"""The range of frequencies where, in the paper's words (section 3), the body is most sensitive [Hz]
+(:data:`railride.claims.comfort.SENSITIVE_BAND_HZ`, the claim that judges it)."""
 
 _F_PLOT_HZ = (0.1, 400.0)  # the frequency axis of Figs. 2 and 3
 
@@ -165,7 +167,7 @@ def fig02_data(vehicle: Vehicle, *, weighting: WeightingConstants = EN12299_WB, 
 
 def _mark(ax, f0: float, label: str, y: float) -> None:
     ax.axvline(f0, color="0.55", lw=0.7, ls=":")
-    ax.text(f0 * 1.08, y, label, color="0.3", fontsize=9)
+    ax.text(f0 * 1.08, y, label, color="0.3")
 
 
 @styled
@@ -226,7 +228,8 @@ class Fig03Data:
     gain_ab : ndarray, shape (n,)
         ``|W_ab(i 2π f)|``.
     peak : GainPeak
-        The maximum gain and the band above 90 % of it (:func:`railride.weighting.gain_peak`).
+        The maximum gain and the band within 3 dB of it, above ``1/√2`` of it
+        (:func:`railride.weighting.gain_peak`).
     weighting : WeightingConstants
 
     Examples
@@ -234,7 +237,7 @@ class Fig03Data:
     >>> import railride as rr
     >>> d = fig03_data(rr.PAPER_VEHICLE)
     >>> round(d.peak.gain, 3), [round(f, 1) for f in d.peak.band_hz]
-    (1.057, [4.9, 14.9])
+    (1.057, [3.6, 21.8])
     >>> bool(d.gain_ab.max() <= d.peak.gain)  # no sample of the plotted curve exceeds the maximum
     True
     """
@@ -264,7 +267,7 @@ class Fig03Data:
 
 
 def fig03_data(
-    vehicle: Vehicle, *, weighting: WeightingConstants = EN12299_WB, fraction: float = 0.9, n_points: int = 800
+    vehicle: Vehicle, *, weighting: WeightingConstants = EN12299_WB, fraction: float = HALF_POWER, n_points: int = 800
 ) -> Fig03Data:
     """The data of Fig. 3: the gain of ``W_ab`` (eq. 19) over 0.1–400 Hz, its maximum and sensitive band.
 
@@ -326,18 +329,21 @@ def plot_fig03(data: Fig03Data, *, ax=None):
     >>> fig.axes[0].get_xlabel()
     'frequency f (Hz)'
     """
-    fig, ax = paper_figure(3, height_in=3.1, ax=ax)
-    ax.semilogx(data.f_hz, data.gain_ab, color="k", label="$W_{ab} = W_a W_b$")
+    fig, ax = paper_figure(3, height_in=3.4, ax=ax)
+    ax.semilogx(data.f_hz, data.gain_ab, color="k", label="$|W_{ab}| = |W_a W_b|$")
     lo, hi = data.peak.band_hz
-    ax.axvspan(lo, hi, color="#d68910", alpha=0.18, label=f"gain above {100 * data.peak.fraction:.0f} % of its maximum")
-    for f0 in PAPER_SENSITIVE_RANGE_HZ:
-        ax.axvline(f0, color="0.45", lw=0.8, ls="--")
-        ax.text(f0 * 1.06, 0.05, f"{f0:g} Hz", color="0.3")
+    level_db = formatting.sig(-20 * np.log10(data.peak.fraction), 2)
+    # a background band (below the data and the grid), so labels over it stay legible
+    ax.axvspan(lo, hi, color="#d68910", alpha=0.18, zorder=0.4, lw=0, label=f"within {level_db} dB of its maximum")
+    for i, f0 in enumerate(PAPER_SENSITIVE_RANGE_HZ):
+        label = f"the paper's {PAPER_SENSITIVE_RANGE_HZ[0]:g}–{PAPER_SENSITIVE_RANGE_HZ[1]:g} Hz" if i == 0 else None
+        ax.axvline(f0, color="0.35", lw=0.9, ls="--", label=label)
+        ax.text(f0 * 1.07, 1.13, f"{f0:g} Hz", color="0.25", va="center")
     ax.set_xlim(*_F_PLOT_HZ)
-    ax.set_ylim(0, 1.2)
+    ax.set_ylim(0, 1.22)
     ax.set_xlabel("frequency f (Hz)")
     ax.set_ylabel(r"gain $|W_{ab}(i\,2\pi f)|$ (–)")
-    ax.legend(loc="upper left")
+    fig.legend(loc="outside upper center", ncols=2)
     return fig
 
 
@@ -476,7 +482,7 @@ def index_classes_columns(index: ComfortIndex) -> dict[str, list]:
     Returns
     -------
     dict of str to list
-        ``point``, ``N_MVZ``, ``class``.
+        ``point``, ``N_MVZ, <speed> km/h, <track> track``, ``class (Table 2)``.
 
     Raises
     ------
@@ -488,15 +494,17 @@ def index_classes_columns(index: ComfortIndex) -> dict[str, list]:
     Examples
     --------
     >>> import railride as rr
-    >>> index_classes_columns(rr.comfort_index(rr.PAPER_VEHICLE, 250.0))["class"]
-    ['comfortable', 'comfortable', 'medium']
+    >>> cols = index_classes_columns(rr.comfort_index(rr.PAPER_VEHICLE, 250.0))
+    >>> list(cols), cols["class (Table 2)"]
+    (['point', 'N_MVZ, 250 km/h, low track', 'class (Table 2)'], ['comfortable', 'comfortable', 'medium'])
     """
     if not isinstance(index, ComfortIndex):
         raise TypeError(f"index must be a ComfortIndex, got {type(index).__name__}")
     if np.ndim(index.speed_kmh) != 0:
         raise ValueError("index must be for a single speed; pass one speed to comfort_index")
     values = [float(getattr(index, p)) for p in POINTS]
-    return {"point": list(POINTS), "N_MVZ": values, "class": [comfort_category(x) for x in values]}
+    head = f"N_MVZ, {formatting.sig(float(index.speed_kmh), 3)} km/h, {index.track} track"
+    return {"point": list(POINTS), head: values, "class (Table 2)": [comfort_category(x) for x in values]}
 
 
 def band_split_columns(
@@ -550,7 +558,8 @@ def band_split_columns(
     if not lo < split < hi:
         raise ValueError(f"split_hz must lie strictly inside the band {lo:g}–{hi:g} Hz, got {split_hz!r}")
     parts = ((lo, split), (split, hi), (lo, hi))
-    grid = comfort_grid({"C": parts[0], "B1": parts[1], "B2": parts[2]})  # every edge a node
+    # every edge a node, and the grid comfort_index builds for this vehicle at this speed
+    grid = comfort_grid({"C": parts[0], "B1": parts[1], "B2": parts[2]}, vehicle=vehicle, speed_kmh=speed_kmh)
     transfer = point_transfer(vehicle, grid)
     rows = [comfort_index(transfer, speed_kmh, track, bands_hz={p: b for p in POINTS}) for b in parts]
     return {
@@ -637,17 +646,28 @@ def default_grid_spacing() -> float:
 
 @dataclass(frozen=True)
 class GridConvergence:
-    """N_MVZ at C, B1, B2 computed on grids of decreasing spacing.
+    """N_MVZ at C, B1, B2 computed on uniform grids of decreasing spacing, and on the grid built for the vehicle.
+
+    The uniform grids are deliberately not refined for the vehicle (the coarsest
+    may not resolve its resonances): how far they are from converged is what the
+    study measures. The last result is :func:`railride.comfort_index`'s own, on
+    ``comfort_grid(vehicle=vehicle, speed_kmh=speeds)``.
 
     Attributes
     ----------
     df_hz : ndarray, shape (n,)
-        Grid spacings [Hz], decreasing.
+        Spacings of the uniform grids [Hz], decreasing.
     speeds_kmh : ndarray, shape (m,)
         Speeds [km/h].
     track : str
     n_mv : ndarray, shape (n, m, 3)
         N_MVZ for each spacing, speed and point (points in the order of :data:`railride.POINTS`).
+    nodes : ndarray of int, shape (n,)
+        Nodes of each uniform grid.
+    vehicle_n_mv : ndarray, shape (m, 3)
+        N_MVZ of :func:`railride.comfort_index` on the grid built for the vehicle.
+    vehicle_nodes : int
+        Nodes of that grid.
 
     Examples
     --------
@@ -661,6 +681,9 @@ class GridConvergence:
     speeds_kmh: NDArray[np.float64]
     track: str
     n_mv: NDArray[np.float64]
+    nodes: NDArray[np.int_]
+    vehicle_n_mv: NDArray[np.float64]
+    vehicle_nodes: int
 
     def columns(self) -> dict[str, NDArray[np.float64]]:
         """``df_hz`` and one column ``N_MV_<point>_<speed>kmh`` per speed and point.
@@ -701,6 +724,53 @@ class GridConvergence:
         """
         return 100 * np.abs(self.n_mv[:-1] / self.n_mv[1:] - 1).max(axis=(1, 2))
 
+    def vehicle_change_pct(self) -> float:
+        """Largest relative difference (%) of the vehicle's own grid from the finest uniform grid.
+
+        Returns
+        -------
+        float
+            Per cent, over all speeds and points.
+
+        Examples
+        --------
+        >>> import railride as rr
+        >>> g = grid_convergence(rr.PAPER_VEHICLE, [250.0], spacings_hz=[0.02, 0.01])
+        >>> bool(g.vehicle_change_pct() < 0.05)
+        True
+        """
+        return float(100 * np.abs(self.vehicle_n_mv / self.n_mv[-1] - 1).max())
+
+    def table_columns(self) -> dict[str, list[str]]:
+        """The study as a table for the book: one row per grid, its nodes and how much its indices move.
+
+        Returns
+        -------
+        dict of str to list of str
+            ``grid``, ``nodes``, the largest change (%) when the grid is halved (the
+            next row), and the largest difference (%) from the finest uniform grid;
+            formatted (3 significant digits), "—" where a row has no such value.
+
+        Examples
+        --------
+        >>> import railride as rr
+        >>> t = grid_convergence(rr.PAPER_VEHICLE, [250.0], spacings_hz=[0.08, 0.04]).table_columns()
+        >>> t["grid"]
+        ['uniform, 0.08 Hz', 'uniform, 0.04 Hz', 'built for the vehicle']
+        """
+        finest = 100 * np.abs(self.n_mv / self.n_mv[-1] - 1).max(axis=(1, 2))
+        halving = [formatting.sig(x, 3) for x in self.max_change_pct()]
+        return {
+            "grid": [f"uniform, {formatting.sig(d, 3)} Hz" for d in self.df_hz] + ["built for the vehicle"],
+            "nodes": [str(int(n)) for n in self.nodes] + [str(self.vehicle_nodes)],
+            "largest change when halved (%)": [*halving, "—", "—"],
+            "largest difference from the finest uniform grid (%)": [
+                *(formatting.sig(x, 3) for x in finest[:-1]),
+                "—",
+                formatting.sig(self.vehicle_change_pct(), 3),
+            ],
+        }
+
 
 def grid_convergence(
     vehicle: Vehicle,
@@ -711,11 +781,13 @@ def grid_convergence(
 ) -> GridConvergence:
     """N_MVZ (eqs. 26–27) on the grid :func:`railride.comfort_grid` of each spacing, to show it is converged.
 
-    For each spacing the transfer is solved on ``comfort_grid(df_hz=spacing)``
-    and integrated there by the trapezoid rule of :func:`railride.comfort_index`
-    on that grid and nothing else: without the accuracy checks of
-    :func:`railride.comfort_index`, which would refuse the coarsest grids (that
-    accuracy is what this table measures).
+    For each spacing the transfer is solved on the uniform ``comfort_grid(df_hz=spacing)``,
+    deliberately not built for the vehicle, and integrated there by the trapezoid
+    rule of :func:`railride.comfort_index` on that grid and nothing else: without
+    the accuracy checks of :func:`railride.comfort_index`, which would refuse the
+    coarsest grids (that accuracy is what this table measures). The vehicle is
+    then solved by :func:`railride.comfort_index` itself, on the grid built for it
+    (``comfort_grid(vehicle=vehicle, speed_kmh=speeds_kmh)``), to compare.
 
     Parameters
     ----------
@@ -754,11 +826,15 @@ def grid_convergence(
         raise ValueError("spacings_hz must hold at least two spacings to compare")
     spacings = np.sort(spacings)[::-1]
     speeds = np.atleast_1d(np.asarray(speeds_kmh, dtype=float)).ravel()
-    rows = []
+    rows, nodes = [], []
     for df in spacings:
         ci = _index_on_grid(point_transfer(vehicle, comfort_grid(df_hz=float(df))), speeds, track)
         rows.append(np.stack([np.atleast_1d(getattr(ci, p)) for p in POINTS], axis=-1))
-    return GridConvergence(spacings, speeds, track, np.array(rows))
+        nodes.append(comfort_grid(df_hz=float(df)).size)
+    own = comfort_index(vehicle, speeds, track)
+    own_n_mv = np.stack([np.atleast_1d(getattr(own, p)) for p in POINTS], axis=-1)
+    own_nodes = comfort_grid(vehicle=vehicle, speed_kmh=speeds).size
+    return GridConvergence(spacings, speeds, track, np.array(rows), np.array(nodes), own_n_mv, int(own_nodes))
 
 
 # -- The weighted PSD (book-only figure) ----------------------------------------------------------------------------
@@ -885,7 +961,7 @@ def weighted_psd_data(
     _check_weighting(weighting)
     if np.ndim(speed_kmh) != 0:
         raise ValueError(f"speed_kmh must be a single speed, got {speed_kmh!r}")
-    f = comfort_grid(bands_hz)
+    f = comfort_grid(bands_hz, vehicle=vehicle, speed_kmh=speed_kmh, weighting=weighting)  # the grid N_MVZ uses
     psd = acceleration_psd(point_transfer(vehicle, f), speed_kmh, track)
     in_band = np.stack([band_weights(f, *bands_hz[p]) > 0 for p in POINTS])
     return WeightedPsdData(f, psd, weighting_gain(f, "ab", weighting) ** 2, in_band, float(speed_kmh), track)
@@ -894,6 +970,8 @@ def weighted_psd_data(
 @styled
 def plot_weighted_psd(data: WeightedPsdData, *, ax=None):
     """The weighted PSD figure: one row per point, unweighted PSD light, weighted PSD over the band dark.
+
+    The speed and the track are the title of the legend.
 
     Parameters
     ----------
@@ -923,7 +1001,7 @@ def plot_weighted_psd(data: WeightedPsdData, *, ax=None):
         ax.set_ylabel("PSD ((m/s²)²/(rad/s))")
     top = 2.0 * float(data.psd.max())
     axes[0].set_ylim(top * 2e-7, top)
-    axes[0].legend(loc="upper right")
+    axes[0].legend(loc="upper right", title=f"{formatting.sig(data.speed_kmh, 3)} km/h, {data.track}-quality track")
     axes[-1].set_xlabel("frequency f (Hz)")
     axes[-1].set_xlim(float(data.f_hz[0]), float(data.f_hz[-1]))
     return fig
