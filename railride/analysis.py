@@ -39,6 +39,9 @@ __all__ = [
     "match_filtering_velocities",
     "track_minima",
     "dip_between_peaks",
+    "resonance_bands",
+    "dominant_band",
+    "band_peak",
 ]
 
 
@@ -470,3 +473,143 @@ def track_minima(
             still.append(chains[-1])
         live = still
     return tuple(MinimaChain(*(np.array(v, dtype=float) for v in zip(*ch, strict=True))) for ch in chains)
+
+
+def resonance_bands(freq: dict[str, float]) -> dict[str, tuple[float, float]]:
+    """Frequency bands that name the carbody mode a spectral peak belongs to [Hz].
+
+    Bounce and pitch are split halfway between their frequencies, and each band
+    is as wide on its far side (``[2 b − m, m)`` and ``[m, 2 p − m)`` with
+    ``m = (b + p) / 2``); the bending band is ``f_bending ± 1.5`` Hz. For the
+    paper's 1.17, 1.53 and 8 Hz: 0.99–1.35, 1.35–1.71 and 6.5–9.5 Hz.
+
+    Parameters
+    ----------
+    freq : mapping
+        ``{"bounce": f, "pitch": f, "bending": f}`` [Hz], with bounce < pitch.
+
+    Returns
+    -------
+    dict
+        ``{"bounce": (lo, hi), "pitch": (lo, hi), "bending": (lo, hi)}``.
+
+    Raises
+    ------
+    ValueError
+        If the bounce frequency is not below the pitch frequency, or a band would start at or below 0.
+
+    Examples
+    --------
+    >>> {k: tuple(round(x, 2) for x in b) for k, b in resonance_bands({"bounce": 1.17, "pitch": 1.53,
+    ...                                                                 "bending": 8.0}).items()}
+    {'bounce': (0.99, 1.35), 'pitch': (1.35, 1.71), 'bending': (6.5, 9.5)}
+    """
+    b, p, c = (scalar(f"freq[{k!r}]", freq[k], "Hz") for k in ("bounce", "pitch", "bending"))
+    if not 0 < b < p:
+        raise ValueError(f"need 0 < bounce < pitch frequency, got {b!r} and {p!r} Hz")
+    m = 0.5 * (b + p)
+    bands = {"bounce": (2 * b - m, m), "pitch": (m, 2 * p - m), "bending": (c - 1.5, c + 1.5)}
+    if min(lo for lo, _ in bands.values()) <= 0:
+        raise ValueError(f"a band starts at or below 0 Hz: {bands}")
+    return bands
+
+
+def dominant_band(f_hz: ArrayLike, psd: ArrayLike, bands: dict[str, tuple[float, float]]) -> NDArray[np.str_]:
+    """The band (``"other"`` if none) that holds the highest value of each spectrum.
+
+    Parameters
+    ----------
+    f_hz : array_like, shape (n_f,)
+        Frequencies of the spectra [Hz].
+    psd : array_like, shape (..., n_f)
+        Spectra along the last axis (e.g. ``Fig09Data.psd``, shape (speed, point, frequency)).
+    bands : mapping
+        Name -> ``(lo, hi)`` [Hz], ``lo`` included, ``hi`` excluded (e.g. :func:`resonance_bands`);
+        where bands overlap, the one listed first wins.
+
+    Returns
+    -------
+    ndarray of str, shape ``psd.shape[:-1]``
+
+    Raises
+    ------
+    ValueError
+        If the last axis of ``psd`` does not match ``f_hz``, or a value is not finite.
+
+    Examples
+    --------
+    >>> f = np.array([1.0, 1.5, 8.0, 15.0])
+    >>> dominant_band(f, [[5.0, 1.0, 2.0, 0.1], [0.1, 0.2, 0.3, 9.0]], {"low": (0.5, 2.0), "bending": (6.5, 9.5)})
+    array(['low', 'other'], dtype='<U7')
+    """
+    f = real_array("f_hz", f_hz, "Hz").ravel()
+    p = real_array("psd", psd, "")
+    if p.shape[-1:] != f.shape or not (np.all(np.isfinite(p)) and np.all(np.isfinite(f))):
+        raise ValueError(f"psd must be finite with its last axis on f_hz ({f.size}), got shape {p.shape}")
+    top = f[np.argmax(p, axis=-1)]
+    out = np.full(top.shape, "other", dtype=f"<U{max(5, *(len(name) for name in bands))}")
+    for name, (lo, hi) in reversed(list(bands.items())):  # the first band listed wins an overlap
+        out[(top >= lo) & (top < hi)] = name
+    return out
+
+
+def band_peak(f_hz: ArrayLike, psd: ArrayLike, lo_hz: float, hi_hz: float, *, min_prominence: float = 0.0) -> NDArray:
+    """Height of the highest local maximum of each spectrum strictly inside ``lo_hz < f < hi_hz`` (0 if none).
+
+    A maximum counts if it stands at least ``min_prominence`` decades above the
+    higher of the two minima that bound it (its prominence on a log axis, as
+    :func:`scipy.signal.find_peaks` measures it on ``log10 psd``): a peak a reader
+    can tell on a logarithmic plot, not a shoulder of a neighbouring one.
+
+    Parameters
+    ----------
+    f_hz : array_like, shape (n_f,)
+        Frequencies [Hz], strictly increasing.
+    psd : array_like, shape (..., n_f)
+        Spectra along the last axis, > 0.
+    lo_hz, hi_hz : float
+        The band [Hz], ``lo_hz < hi_hz``.
+    min_prominence : float
+        Smallest prominence of a peak [decades], >= 0.
+
+    Returns
+    -------
+    ndarray, shape ``psd.shape[:-1]``
+        The peak's value, 0 where the band holds none.
+
+    Raises
+    ------
+    ValueError
+        If the shapes do not match, a value is not finite or ``psd`` not > 0, the band is empty or
+        reversed, or ``min_prominence`` is negative.
+
+    Examples
+    --------
+    >>> f = np.linspace(0.0, 10.0, 101)
+    >>> y = 1.0 + 9.0 * np.exp(-((f - 2.0) ** 2)) + 0.5 * np.exp(-4 * (f - 8.0) ** 2)
+    >>> float(band_peak(f, y, 6.5, 9.5).round(3))  # the small peak at 8 Hz
+    1.5
+    >>> float(band_peak(f, y, 6.5, 9.5, min_prominence=0.3))  # a factor of 1.5: less than 0.3 decades
+    0.0
+    """
+    f = real_array("f_hz", f_hz, "Hz").ravel()
+    p = real_array("psd", psd, "")
+    if p.shape[-1:] != f.shape or not (np.all(np.isfinite(p)) and np.all(np.isfinite(f))) or np.any(p <= 0):
+        raise ValueError(f"psd must be finite and > 0 with its last axis on f_hz ({f.size}), got shape {p.shape}")
+    if np.any(np.diff(f) <= 0):
+        raise ValueError("f_hz must be strictly increasing")
+    lo, hi = scalar("lo_hz", lo_hz, "Hz"), scalar("hi_hz", hi_hz, "Hz")
+    if not lo < hi:
+        raise ValueError(f"the band must have lo_hz < hi_hz, got ({lo_hz!r}, {hi_hz!r})")
+    prom = scalar("min_prominence", min_prominence, "")
+    if not np.isfinite(prom) or prom < 0:
+        raise ValueError(f"min_prominence must be finite and >= 0, got {min_prominence!r}")
+    inside = (f > lo) & (f < hi)
+    flat = p.reshape(-1, f.size)
+    out = np.zeros(flat.shape[0])
+    for i, y in enumerate(flat):
+        idx, _ = find_peaks(np.log10(y), prominence=(prom, None) if prom > 0 else None)
+        idx = idx[inside[idx]]
+        if idx.size:
+            out[i] = float(y[idx].max())
+    return out.reshape(p.shape[:-1])

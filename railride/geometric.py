@@ -44,6 +44,8 @@ __all__ = [
     "filtering_velocities",
     "plane_inputs",
     "wheelset_phases",
+    "n_max_below",
+    "outer_phase_rate",
 ]
 
 N_MAX_LIMIT = _checks.N_MAX_RANGE[1]
@@ -370,3 +372,89 @@ def filtering_check(vehicle: Vehicle, f_hz: float, n_max: int = 15) -> dict[str,
         z = plane_inputs(vehicle, fam.f_hz, fam.speed_kmh)
         columns[f"eq. ({fam.equation})"] = np.array([np.abs(z[name]).max() for name in PLANE_MOTIONS])
     return columns
+
+
+def n_max_below(vehicle: Vehicle, f_hz: float, speed_kmh: float, *, at_least: int = 1) -> int:
+    """The smallest ``n_max`` (and at least ``at_least``) for which every family of eqs. (28)–(31) at ``f_hz``
+    reaches below ``speed_kmh``.
+
+    The slowest family to come down is eq. (31), ``V = 2 a_c f / n``: it is below ``V_0``
+    once ``n > 2 a_c f / V_0``; eqs. (28)–(30) are then below too (``a_b < a_c``,
+    ``4 a f / (2n + 1) < 2 a_c f / n``).
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+    f_hz : float
+        Frequency [Hz].
+    speed_kmh : float
+        Speed every family must reach below [km/h], > 0.
+    at_least : int
+        Lower bound of the result.
+
+    Returns
+    -------
+    int
+
+    Raises
+    ------
+    TypeError
+        If ``vehicle`` is not a Vehicle, a number is of the wrong type.
+    ValueError
+        If the frequency or the speed is out of range, or the result would exceed :data:`N_MAX_LIMIT`.
+
+    Examples
+    --------
+    >>> from railride import PAPER_VEHICLE
+    >>> n_max_below(PAPER_VEHICLE, 8.0, 20.0)  # 2 a_c f = 547.2 km/h
+    28
+    >>> bool(max(f.speed_kmh.min() for f in filtering_velocities(PAPER_VEHICLE, 8.0, 28)) < 20.0)
+    True
+    """
+    v = checked_vehicle("vehicle", vehicle)
+    s = _checks.positive_scalar("speed_kmh", speed_kmh, "km/h")
+    floor = _checks.whole_number("at_least", at_least, _checks.N_MAX_RANGE)
+    v31_1 = float(filtering_family(v, f_hz, 31, 1).speed_kmh[0])  # 2 a_c f
+    n = max(int(np.floor(v31_1 / s)) + 1, floor)
+    if n > N_MAX_LIMIT:
+        raise ValueError(f"reaching below {s:g} km/h at {f_hz} Hz needs n_max = {n} > {N_MAX_LIMIT}")
+    return n
+
+
+def outer_phase_rate(vehicle: Vehicle, f_hz: float, speed_kmh: float) -> float:
+    """How fast the phase ``omega d / V`` of the outermost wheelset changes with speed [rad per km/h].
+
+    ``|d(omega d / V)/dV| = omega |d| / V²`` for the outermost wheelset, ``|d| = a_c + a_b``
+    (eq. 1), per km/h of speed: the step a speed grid must resolve to follow a
+    response against speed.
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+    f_hz : float
+        Frequency [Hz].
+    speed_kmh : float
+        Speed [km/h].
+
+    Returns
+    -------
+    float
+
+    Raises
+    ------
+    TypeError
+        If ``vehicle`` is not a Vehicle, a number is of the wrong type.
+    ValueError
+        If the frequency or the speed is out of range.
+
+    Examples
+    --------
+    >>> from railride import PAPER_VEHICLE
+    >>> round(outer_phase_rate(PAPER_VEHICLE, 8.0, 20.0), 3)  # 2 pi 8 Hz * 10.6 m / (5.56 m/s)^2 / 3.6
+    4.877
+    """
+    v = checked_vehicle("vehicle", vehicle)
+    omega = 2 * np.pi * _checks.frequency_scalar("f_hz", f_hz)
+    d = float(np.max(np.abs(v.wheelset_offsets)))
+    speed = float(_checks.speed_ms(_checks.scalar("speed_kmh", speed_kmh, "km/h")))
+    return omega * d / speed**2 * KMH

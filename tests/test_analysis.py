@@ -233,3 +233,43 @@ def test_track_minima_rejects_bad_input_with_value_error(params, locations, kwar
 
     with pytest.raises(ValueError):
         track_minima(params, locations, **kwargs)
+
+
+# --------------------------------------------------------------------------- naming and finding spectral peaks
+def test_resonance_bands_of_the_papers_frequencies_and_their_rule():
+    from railride.analysis import resonance_bands
+
+    bands = resonance_bands({"bounce": 1.17, "pitch": 1.53, "bending": 8.0})
+    np.testing.assert_allclose(bands["bounce"], (0.99, 1.35))  # split halfway at 1.35, as wide on the far side
+    np.testing.assert_allclose(bands["pitch"], (1.35, 1.71))
+    np.testing.assert_allclose(bands["bending"], (6.5, 9.5))
+    with pytest.raises(ValueError, match="bounce < pitch"):
+        resonance_bands({"bounce": 1.6, "pitch": 1.5, "bending": 8.0})
+
+
+def test_dominant_band_names_the_band_of_each_spectrums_maximum_and_other_outside_them():
+    from railride.analysis import dominant_band
+
+    f = np.linspace(0.5, 10.0, 96)
+    peak = lambda at: np.exp(-((f - at) ** 2) / 0.01)  # noqa: E731
+    spectra = np.stack([peak(1.2), peak(1.5) + 0.5 * peak(8.0), peak(8.0), peak(4.0)])
+    bands = {"bounce": (0.99, 1.35), "pitch": (1.35, 1.71), "bending": (6.5, 9.5)}
+    assert dominant_band(f, spectra, bands).tolist() == ["bounce", "pitch", "bending", "other"]
+    overlapping = {"first": (0.5, 2.0), "second": (1.0, 3.0)}
+    assert dominant_band(f, spectra[:1], overlapping).tolist() == ["first"]  # the band listed first wins
+    with pytest.raises(ValueError, match="last axis"):
+        dominant_band(f[:-1], spectra, bands)
+
+
+def test_band_peak_keeps_a_peak_as_prominent_as_asked_and_ignores_one_outside_the_band():
+    from railride.analysis import band_peak
+
+    f = np.linspace(0.0, 10.0, 1001)
+    y = 1.0 + 99.0 * np.exp(-((f - 2.0) ** 2)) + 9.0 * np.exp(-10 * (f - 8.0) ** 2)  # the 8 Hz peak: 10 x its floor
+    assert band_peak(f, y, 6.5, 9.5) == pytest.approx(10.0, rel=1e-6)
+    assert band_peak(f, y, 6.5, 9.5, min_prominence=0.99) == pytest.approx(10.0, rel=1e-6)  # log10(10) = 1 decade
+    assert band_peak(f, y, 6.5, 9.5, min_prominence=1.01) == 0.0
+    assert band_peak(f, y, 3.0, 6.0) == 0.0  # a falling flank is not a peak
+    assert band_peak(f, np.stack([y, y]), 1.0, 3.0).tolist() == pytest.approx([100.0, 100.0])
+    with pytest.raises(ValueError, match="lo_hz < hi_hz"):
+        band_peak(f, y, 9.5, 6.5)

@@ -163,3 +163,27 @@ def test_filtered_motions_agree_with_the_labels_of_the_families():
         else:  # "symmetrical and antisymmetrical bounce": every motion of that kind, of both planes
             kind = fam.motions.split()[-1]
             assert filtered == {m for m in PLANE_MOTIONS if m.endswith(kind)}
+
+
+def test_outer_phase_rate_is_the_derivative_of_the_outer_wheelset_phase():
+    f, v0 = 8.0, 20.0
+    d = V.a_c + V.a_b
+    phase = lambda kmh: 2 * np.pi * f * d / (kmh / 3.6)  # noqa: E731
+    h = 1e-4
+    numeric = (phase(v0 - h) - phase(v0 + h)) / (2 * h)
+    assert rr.geometric.outer_phase_rate(V, f, v0) == pytest.approx(numeric, rel=1e-8)
+
+
+@pytest.mark.parametrize("f_hz", [8.0, 10.09, 12.5])
+def test_n_max_below_is_the_smallest_n_max_taking_every_family_below_the_speed(f_hz):
+    n = rr.geometric.n_max_below(V, f_hz, 20.0)
+    lowest = lambda k: max(fam.speed_kmh.min() for fam in rr.filtering_velocities(V, f_hz, k))  # noqa: E731
+    assert lowest(n) < 20.0 <= lowest(n - 1)
+    assert rr.geometric.n_max_below(V, f_hz, 20.0, at_least=n + 5) == n + 5
+
+
+def test_n_max_below_refuses_what_the_filtering_velocities_refuse():
+    with pytest.raises(ValueError, match="needs n_max"):
+        rr.geometric.n_max_below(V, 8.0, 1e-3)
+    with pytest.raises(TypeError, match="at_least"):
+        rr.geometric.n_max_below(V, 8.0, 20.0, at_least=2.5)

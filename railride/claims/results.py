@@ -1,21 +1,1193 @@
-"""The claims of section 5 (the results chapter): the carbody response and the comfort index along the speed.
+"""The claims of sections 5 and 6 (the results chapter): the carbody response and the comfort index along the speed.
 
 The response and the comfort index are computed on the paper's low-quality
-track (eq. 2) unless the :class:`~railride.claims.Evidence` names another.
+track (eq. 2) unless the :class:`~railride.claims.Evidence` names another, at
+the vehicle's resonance frequencies (:meth:`Evidence.frequencies`: the paper's
+1.17, 1.53 and 8 Hz for Table 1, the vehicle's own modes otherwise). The data
+of the figures come from :mod:`railride.figures.results` through
+:meth:`Evidence.compute`, so the chapter's figures and these verdicts share one
+computation.
+
+The paper's words are often qualitative ("dominated", "very close", "most",
+"high speed"). Where it gives no number, the threshold is ours; each is a
+constant below, named in the claim's criterion, and each claim function takes
+it as a keyword, so that :func:`sensitivity` can show how a verdict moves with
+it. Whether the minima "sit at the filtering velocities" is judged by the
+placebo test of :mod:`railride.evidence` (:func:`railride.figures.trust.match_claims_data`:
+coincident minima merged, Holm's correction across the five match claims), not
+by counting near misses.
 """
 
 from __future__ import annotations
 
-from railride.claims.base import Evidence, Finding, claim
-from railride.comfort import comfort_category, comfort_index
+from collections.abc import Mapping, Sequence
+from typing import Any
 
-__all__ = ["SPEED_250_KMH", "n_mv_c_250", "n_mv_b1_250", "n_mv_b2_250"]
+import numpy as np
+from numpy.typing import NDArray
+
+from railride import formatting
+from railride.analysis import (
+    MinimaChain,
+    band_peak,
+    dominant_band,
+    local_minima,
+    match_filtering_velocities,
+    resonance_bands,
+    track_minima,
+)
+from railride.claims.base import Evidence, Finding, Verdict, claim, claim_function, get_claim, judge
+from railride.claims.filtering import HIGH_SPEED_KMH
+from railride.comfort import comfort_index
+from railride.figures.results import (
+    BENDING_HZ_FIG11,
+    BENDING_HZ_FIG13,
+    CURVES_FIG10,
+    Fig10Data,
+    Fig11Data,
+    Fig12Data,
+    Fig13Data,
+    fig09_data,
+    fig10_data,
+    fig11_data,
+    fig12_data,
+    fig13_data,
+)
+from railride.geometric import FilterFamily, filtering_velocities
+from railride.response import POINTS
+
+__all__ = [
+    "SPEED_250_KMH",
+    "SCAN_SPEEDS_KMH",
+    "PEAK_PROMINENCE",
+    "FIG10_PROMINENCE",
+    "FIG11_PROMINENCE",
+    "FIG12_PROMINENCE",
+    "CLOSE_SPREAD",
+    "LOW_SPLIT_KMH",
+    "COMPARABLE",
+    "VISIBLE_CHANGE",
+    "MOVING_RATE",
+    "THRESHOLDS",
+    "FIG7_N_MAX",
+    "dominant_bands",
+    "fig10_minima",
+    "comfort_minima",
+    "comfort_spread",
+    "bending_frequency_table",
+    "minima_chains",
+    "minima_chain_columns",
+    "match_claims",
+    "sensitivity",
+    "sensitivity_table",
+    "minima_table",
+    "chains_table",
+    "bending_table",
+    "n_mv_c_250",
+    "n_mv_b1_250",
+    "n_mv_b2_250",
+    "ranking_250",
+    "c_bounce_dominant",
+    "bogies_rigid_dominant",
+    "bending_peak_everywhere",
+    "bending_weight_centre",
+    "response_not_monotonic",
+    "minima_at_c_bounce",
+    "minima_at_b1_pitch",
+    "minima_at_b2_pitch",
+    "minima_at_c_bending",
+    "minima_at_comfort",
+    "bending_filtering_to_200",
+    "bending_minima_50_150",
+    "bending_velocities_50_150",
+    "stiffer_range_expands",
+    "stiffer_bending_reduced",
+    "comfort_rises",
+    "comfort_minima_exist",
+    "comfort_minima_below_150",
+    "comfort_close_below_80",
+    "comfort_bogies_highest",
+    "comfort_centre_comparable",
+    "bending_changes_comfort",
+    "bending_change_at_c",
+    "comfort_minima_move",
+    "comfort_mainly_below_150",
+    "filtering_visible_at_centre",
+]
 
 SPEED_250_KMH = 250.0
 """The speed at which the paper quotes its comfort indices [km/h]."""
 
+SCAN_SPEEDS_KMH = tuple(float(x) for x in np.arange(20.0, 250.01, 5.0))
+"""Speeds at which the spectra of Fig. 9 are read [km/h]: the paper's 20–250 km/h every 5 km/h."""
+
+PEAK_PROMINENCE = 0.3
+"""Smallest prominence of a spectral peak that counts as "noticed" in Fig. 9 [decades]: a factor of 2 above the
+minima beside it, as plain on the figure's logarithmic axis as a minimum of Fig. 10 (:data:`FIG10_PROMINENCE`)."""
+
+FIG10_PROMINENCE = 0.3
+"""Smallest depth of a minimum of the PSD against speed (Fig. 10) [decades], the results chapter's choice (also
+that of the trust chapter's match claims)."""
+
+FIG11_PROMINENCE = 0.1
+"""Smallest depth of a minimum of Fig. 11(b) [decades]: the highest minimum at 10 Hz is only 0.2 deep."""
+
+FIG12_PROMINENCE = 0.001
+"""Smallest depth of a minimum of the comfort index against speed [units of N_MVZ] (Figs. 12–13): a dip of the
+index at all, on its 1 km/h grid."""
+
+CLOSE_SPREAD = 0.2
+""""Very close": the three indices at most this far apart [units of N_MVZ], a fifth of a class of the comfort
+scale (Table 2; its classes are one unit wide)."""
+
+LOW_SPLIT_KMH = 80.0
+"""The speed up to which the paper calls the three indices very close [km/h]."""
+
+COMPARABLE = 0.10
+""""Comparable": the index at C within this fraction of the mean of the two bogie points (the paper's own values
+at 250 km/h, which it calls comparable, are within 3 %)."""
+
+VISIBLE_CHANGE = 0.01
+"""A change of the comfort index the paper could print [units of N_MVZ]: it quotes N_MVZ to two decimals."""
+
+MOVING_RATE = 0.5
+"""A minimum followed across the bending frequencies "moves with" it if ``d ln V / d ln f_c`` exceeds this: nearer
+a filtering velocity at the bending frequency (rate 1) than one at the bounce or pitch frequency (rate 0)."""
+
+LOW_BAND_KMH = (50.0, 150.0)
+"""The speeds of the paper's "most filtering velocities are found between 50 and 150 km/h" [km/h]."""
+
+BELOW_150_KMH = 150.0
+"""The speed up to which the paper finds the filtering in the comfort index most visible [km/h]."""
+
+FIG7_N_MAX = 15
+"""Largest ``n`` of the predicted velocities of Figs. 7–8."""
+
+
+# --------------------------------------------------------------------------- the data, shared through the evidence
+def _scan(ev: Evidence):
+    return ev.compute(fig09_data, track=ev.track, speeds_kmh=SCAN_SPEEDS_KMH)
+
+
+def _fig10(ev: Evidence) -> Fig10Data:
+    return ev.compute(fig10_data, track=ev.track)
+
+
+def _fig11(ev: Evidence) -> Fig11Data:
+    return ev.compute(fig11_data, bending_hz=BENDING_HZ_FIG11, track=ev.track)
+
+
+def _fig12(ev: Evidence) -> Fig12Data:
+    return ev.compute(fig12_data, track=ev.track)
+
+
+def _fig13(ev: Evidence) -> Fig13Data:
+    return ev.compute(fig13_data, bending_hz=BENDING_HZ_FIG13, track=ev.track)
+
+
+def _kmh(x: float) -> str:
+    return f"{formatting.fixed(x, 1)} km/h"
+
+
+def _share(x: float) -> str:
+    return formatting.percent(x, 0, signed=False)
+
+
+def dominant_bands(ev: Evidence) -> NDArray[np.str_]:
+    """The band of the highest PSD peak at C, B1, B2 at each speed of :data:`SCAN_SPEEDS_KMH`.
+
+    Parameters
+    ----------
+    ev : Evidence
+        The vehicle and what is computed for it.
+
+    Returns
+    -------
+    ndarray of str, shape (n_speeds, 3)
+        ``"bounce"``, ``"pitch"``, ``"bending"`` or ``"other"``
+        (:func:`railride.analysis.resonance_bands` of the vehicle's resonance frequencies).
+
+    Examples
+    --------
+    >>> import railride as rr
+    >>> b = dominant_bands(Evidence(rr.PAPER_VEHICLE))
+    >>> b.shape, [int((b[:, 0] == "bounce").sum()), int((b[:, 1] == "pitch").sum())]  # C: bounce; B1: pitch
+    ((47, 3), [41, 31])
+    """
+    scan = _scan(ev)
+    return dominant_band(scan.f_hz, scan.psd, resonance_bands(ev.frequencies()))
+
+
+def _minima_columns(
+    speed_kmh: NDArray[np.float64],
+    curves: Sequence[tuple[str, NDArray[np.float64], Sequence[FilterFamily]]],
+    min_prominence: float,
+    log: bool,
+) -> dict[str, list]:
+    names = ("curve", "minimum_kmh", "depth", "equation", "n", "f_hz", "predicted_kmh", "distance_kmh")
+    cols: dict[str, list] = {k: [] for k in names}
+    for label, y, families in curves:
+        minima = local_minima(speed_kmh, y, min_prominence=min_prominence, log=log)
+        for m, depth in zip(match_filtering_velocities(minima.x, families), minima.prominence, strict=True):
+            row = (label, m.speed_kmh, float(depth), m.equation, m.n, m.f_hz, m.predicted_kmh, m.distance_kmh)
+            for k, value in zip(names, row, strict=True):
+                cols[k].append(value)
+    return cols
+
+
+def fig10_minima(data: Fig10Data, *, min_prominence: float = FIG10_PROMINENCE) -> dict[str, list]:
+    """Minima of each curve of Fig. 10 and the nearest filtering velocity at the same frequency.
+
+    Parameters
+    ----------
+    data : Fig10Data
+    min_prominence : float
+        Smallest depth of a minimum [decades of the PSD].
+
+    Returns
+    -------
+    dict of str to list
+        Columns ``curve`` (``"C, 1.17 Hz"``), ``minimum_kmh, depth`` [decades], ``equation, n, f_hz,
+        predicted_kmh, distance_kmh`` (the nearest filtering velocity and ``minimum − predicted``).
+
+    Examples
+    --------
+    >>> import numpy as np, railride as rr
+    >>> rows = fig10_minima(fig10_data(rr.PAPER_VEHICLE, speeds_kmh=np.linspace(120.0, 200.0, 801)))
+    >>> [(c, e, n) for c, e, n in zip(rows["curve"], rows["equation"], rows["n"]) if c == "C, 1.17 Hz"]
+    [('C, 1.17 Hz', 30, 0)]
+    """
+    curves = [(data.label(p, m), data.curve(p, m), data.families[m]) for p, m in CURVES_FIG10]
+    return _minima_columns(data.speed_kmh, curves, min_prominence, log=True)
+
+
+def comfort_minima(
+    speed_kmh: Sequence[float],
+    n_mv: NDArray[np.float64],
+    families: Sequence[FilterFamily],
+    *,
+    min_prominence: float = FIG12_PROMINENCE,
+) -> dict[str, list]:
+    """Local minima of N_MVZ against speed at C, B1, B2 and the nearest filtering velocity among ``families``.
+
+    Parameters
+    ----------
+    speed_kmh : sequence of float, shape (n_v,)
+    n_mv : ndarray, shape (3, n_v)
+        N_MVZ at C, B1, B2 (e.g. ``Fig12Data.n_mv``).
+    families : sequence of FilterFamily
+        Predicted velocities, e.g. at the bounce, pitch and bending frequencies.
+    min_prominence : float
+        Smallest depth of a minimum [units of N_MVZ].
+
+    Returns
+    -------
+    dict of str to list
+        Columns as :func:`fig10_minima`, ``curve`` naming the point.
+
+    Examples
+    --------
+    >>> import numpy as np, railride as rr
+    >>> v = np.linspace(20.0, 80.0, 61)
+    >>> curve = 1.0 + 0.01 * np.cos(2 * np.pi * v / 30.0)  # minima at 45 and 75 km/h
+    >>> rows = comfort_minima(v, np.stack([curve] * 3), rr.filtering_velocities(rr.PAPER_VEHICLE, 8.0))
+    >>> rows["curve"], [round(x, 1) for x in rows["minimum_kmh"][:2]]
+    (['C', 'C', 'B1', 'B1', 'B2', 'B2'], [45.0, 75.0])
+    """
+    s = np.asarray(speed_kmh, dtype=float)
+    return _minima_columns(s, [(p, np.asarray(n_mv)[k], families) for k, p in enumerate(POINTS)], min_prominence, False)
+
+
+def comfort_spread(data: Fig12Data, *, split_kmh: float = LOW_SPLIT_KMH) -> dict[str, float]:
+    """How far apart the indices at C, B1 and B2 are, up to ``split_kmh`` and above it (the reading of Fig. 12).
+
+    Parameters
+    ----------
+    data : Fig12Data
+    split_kmh : float
+        Speeds up to it count as "low".
+
+    Returns
+    -------
+    dict of str to float
+        ``abs_low`` (largest max − min of the three up to ``split_kmh``), ``v_abs_low`` (where),
+        ``abs_high`` and ``v_abs_high`` (above it), ``rel_low`` and ``v_rel_low`` (largest spread relative to the
+        mean of the three up to ``split_kmh``, and where), ``share_bogie_top_high`` (share of the speeds above
+        ``split_kmh`` where B1 or B2 is highest).
+
+    Raises
+    ------
+    ValueError
+        If either side of ``split_kmh`` holds no speed.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> n = np.array([[1.0, 1.0, 1.0, 2.0], [1.2, 1.0, 1.5, 1.0], [1.0, 1.0, 1.2, 2.5]])
+    >>> s = comfort_spread(Fig12Data(np.array([20.0, 80.0, 100.0, 200.0]), n, None, None, "low"))
+    >>> round(s["abs_low"], 3), s["v_abs_low"], s["abs_high"], s["share_bogie_top_high"]
+    (0.2, 20.0, 1.5, 1.0)
+    """
+    v, n = data.speed_kmh, data.n_mv
+    low, high = v <= split_kmh, v > split_kmh
+    if not (low.any() and high.any()):
+        raise ValueError(f"the speeds must lie on both sides of split_kmh = {split_kmh}")
+    spread = n.max(axis=0) - n.min(axis=0)
+    rel = spread / n.mean(axis=0)
+    i_low = int(np.argmax(np.where(low, spread, -np.inf)))
+    i_rel = int(np.argmax(np.where(low, rel, -np.inf)))
+    i_high = int(np.argmax(np.where(high, spread, -np.inf)))
+    return {
+        "abs_low": float(spread[i_low]),
+        "v_abs_low": float(v[i_low]),
+        "abs_high": float(spread[i_high]),
+        "v_abs_high": float(v[i_high]),
+        "rel_low": float(rel[i_rel]),
+        "v_rel_low": float(v[i_rel]),
+        "share_bogie_top_high": float(np.mean(np.argmax(n[:, high], axis=0) > 0)),
+    }
+
+
+def bending_frequency_table(data: Fig11Data, *, min_prominence: float = FIG11_PROMINENCE) -> dict[str, list]:
+    """One row per bending frequency of Fig. 11: stiffness, peaks, and the highest minimum of panel (b).
+
+    Parameters
+    ----------
+    data : Fig11Data
+    min_prominence : float
+        Smallest depth of a minimum of panel (b) [decades].
+
+    Returns
+    -------
+    dict of str to list
+        Columns ``bending_hz, ei_Nm2, peak_psd_near_fc`` (the highest PSD at C within ±1 Hz of ``f_c`` at the
+        speed of panel a), ``max_psd_at_fc`` (the largest PSD at C at ``f_c`` over the speeds), ``top_minimum_kmh,
+        top_depth`` (the highest minimum of panel b; ``nan`` if there is none), ``v30_n2_kmh`` (eq. 30, ``n = 2``
+        at ``f_c``, which scales with it).
+
+    Examples
+    --------
+    >>> import numpy as np, railride as rr
+    >>> t = bending_frequency_table(fig11_data(rr.PAPER_VEHICLE, bending_hz=[8.0], f_hz=[8.0],
+    ...                                        speeds_kmh=np.linspace(150.0, 250.0, 2001)))
+    >>> round(t["top_minimum_kmh"][0], 1), round(t["v30_n2_kmh"][0], 1)
+    (202.7, 218.9)
+    """
+    rows: dict[str, list] = {}
+    for fb, vb, spec, at in zip(data.bending_hz, data.vehicles, data.spectrum, data.at_bending, strict=True):
+        near = (data.f_hz >= fb - 1.0) & (data.f_hz <= fb + 1.0)
+        minima = local_minima(data.speed_kmh, at, min_prominence=min_prominence)
+        v30 = next(f for f in filtering_velocities(vb, float(fb), 2) if f.equation == 30)
+        for name, value in (
+            ("bending_hz", float(fb)),
+            ("ei_Nm2", vb.bending_stiffness),
+            ("peak_psd_near_fc", float(spec[0][near].max()) if near.any() else np.nan),
+            ("max_psd_at_fc", float(at.max())),
+            ("top_minimum_kmh", float(minima.x[-1]) if len(minima) else np.nan),
+            ("top_depth", float(minima.prominence[-1]) if len(minima) else np.nan),
+            ("v30_n2_kmh", float(v30.speed_kmh[2])),
+        ):
+            rows.setdefault(name, []).append(value)
+    return rows
+
+
+def minima_chains(
+    data: Fig13Data, *, rel_tol: float = 0.03, min_span_hz: float = 0.999, min_prominence: float = FIG12_PROMINENCE
+) -> dict[str, list[MinimaChain]]:
+    """The minima of N_MVZ followed across the bending frequencies (:func:`railride.analysis.track_minima`).
+
+    Parameters
+    ----------
+    data : Fig13Data
+    rel_tol : float
+        Largest relative step of a minimum from one bending frequency to the next.
+    min_span_hz : float
+        Keep only chains followed over at least this range of bending frequency [Hz].
+    min_prominence : float
+        Smallest depth of a minimum [units of N_MVZ].
+
+    Returns
+    -------
+    dict
+        Point -> its chains.
+
+    Examples
+    --------
+    >>> import numpy as np, railride as rr
+    >>> d = fig13_data(rr.PAPER_VEHICLE, bending_hz=[7.9, 8.0, 8.1], speeds_kmh=np.arange(115.0, 160.0))
+    >>> [(len(c), round(c.rate, 2)) for c in minima_chains(d, min_span_hz=0.15)["C"]]
+    [(3, 0.93)]
+    """
+    out = {}
+    for point in POINTS:
+        minima = data.minima(point, min_prominence=min_prominence)
+        chains = track_minima(data.bending_hz, [m.x for m in minima], rel_tol=rel_tol)
+        out[point] = [c for c in chains if c.span >= min_span_hz]
+    return out
+
+
+def minima_chain_columns(chains: Mapping[str, Sequence[MinimaChain]], rigid: Sequence[FilterFamily]) -> dict:
+    """Each chain of :func:`minima_chains` as a table row, with the nearest rigid-body filtering velocity.
+
+    Parameters
+    ----------
+    chains : mapping
+        Point -> chains.
+    rigid : sequence of FilterFamily
+        Filtering velocities at the bounce and pitch frequencies, matched to each chain's mean speed.
+
+    Returns
+    -------
+    dict of str to list
+        Columns ``point, fc_first_hz, fc_last_hz, speed_first_kmh, speed_last_kmh, speed_mean_kmh, rate,
+        equation, n, f_hz, predicted_kmh, distance_kmh``.
+
+    Examples
+    --------
+    >>> import numpy as np, railride as rr
+    >>> c = MinimaChain(np.array([7.0, 8.0]), np.array([21.6, 21.6]))
+    >>> cols = minima_chain_columns({"B2": [c]}, rr.filtering_velocities(rr.PAPER_VEHICLE, 1.17))
+    >>> cols["rate"], cols["equation"], cols["n"]
+    ([0.0], [28], [0])
+    """
+    names = ("point", "fc_first_hz", "fc_last_hz", "speed_first_kmh", "speed_last_kmh", "speed_mean_kmh", "rate")
+    names += ("equation", "n", "f_hz", "predicted_kmh", "distance_kmh")
+    cols: dict[str, list] = {k: [] for k in names}
+    for point, point_chains in chains.items():
+        for ch in point_chains:
+            mean = float(ch.x.mean())
+            (m,) = match_filtering_velocities([mean], rigid)
+            row = (point, float(ch.parameter[0]), float(ch.parameter[-1]), float(ch.x[0]), float(ch.x[-1]), mean)
+            row += (round(ch.rate, 2), m.equation, m.n, m.f_hz, m.predicted_kmh, m.distance_kmh)
+            for name, value in zip(names, row, strict=True):
+                cols[name].append(value)
+    return cols
+
+
+def match_claims(ev: Evidence) -> Any:
+    """The five match claims of Figs. 10 and 12, tested against placebo-scaled predictions (Holm across them).
+
+    Parameters
+    ----------
+    ev : Evidence
+        The vehicle and what is computed for it.
+
+    Returns
+    -------
+    railride.figures.trust.MatchClaims
+        In the order C bounce, B1 pitch, B2 pitch, C bending (Fig. 10), the pooled index (Fig. 12).
+
+    Examples
+    --------
+    >>> import railride as rr
+    >>> m = match_claims(Evidence(rr.PAPER_VEHICLE))  # doctest: +SKIP
+    >>> m.survives  # doctest: +SKIP
+    [True, False, False, False, False]
+    >>> get_claim("minima-at-c-bounce").rule
+    'Holm-adjusted p-value of the placebo test at most 0.05 (window 2 km/h)'
+    """
+    from railride.figures.trust import match_claims_data
+
+    return ev.compute(match_claims_data, ev.track)
+
+
+# --------------------------------------------------------------------------- thresholds
+THRESHOLDS: dict[str, tuple[str, str]] = {
+    "bending-peak-everywhere": ("min_prominence", "smallest prominence of the peak (decades)"),
+    "response-not-monotonic": ("min_prominence", "smallest depth of a minimum (decades)"),
+    "bending-filtering-to-200": ("min_prominence", "smallest depth of a minimum (decades)"),
+    "bending-minima-50-150": ("min_prominence", "smallest depth of a minimum (decades)"),
+    "stiffer-range-expands": ("min_prominence", "smallest depth of a minimum (decades)"),
+    "comfort-minima-exist": ("min_prominence", "smallest depth of a minimum (N_MVZ)"),
+    "comfort-close-below-80": ("spread", "largest spread called very close (N_MVZ)"),
+    "comfort-centre-comparable": ("within", "largest gap called comparable (fraction)"),
+    "comfort-minima-move": ("rate", "smallest rate of a moving minimum"),
+}
+"""Claim id -> (keyword of its function, what it is): the thresholds of ours :func:`sensitivity` varies."""
+
+
+def sensitivity(ev: Evidence, claim_id: str, values: Sequence[float]) -> list[Verdict]:
+    """The verdict on one claim for each value of its threshold (:data:`THRESHOLDS`).
+
+    Parameters
+    ----------
+    ev : Evidence
+        The vehicle and what is computed for it.
+    claim_id : str
+        A claim of :data:`THRESHOLDS`.
+    values : sequence of float
+        The thresholds to try.
+
+    Returns
+    -------
+    list of Verdict
+        One per value, judged as :func:`railride.claims.evaluate` judges the claim.
+
+    Raises
+    ------
+    ValueError
+        If the claim has no threshold of ours.
+
+    Examples
+    --------
+    >>> import railride as rr
+    >>> [v.status for v in sensitivity(Evidence(rr.PAPER_VEHICLE), "bending-filtering-to-200", [0.3, 1.0])]
+    ['holds within the tolerance', 'does not hold']
+    """
+    if claim_id not in THRESHOLDS:
+        raise ValueError(f"claim {claim_id!r} has no threshold of ours; those with one: {sorted(THRESHOLDS)}")
+    keyword, _ = THRESHOLDS[claim_id]
+    fn, c = claim_function(claim_id), get_claim(claim_id)
+    return [judge(c, fn(ev, **{keyword: float(x)}), ev.paper_vehicle) for x in values]
+
+
+def sensitivity_table(ev: Evidence, values: Mapping[str, Sequence[float]]) -> dict[str, list[str]]:
+    """The verdicts of :func:`sensitivity` for several claims as table columns: one row per claim and threshold.
+
+    Parameters
+    ----------
+    ev : Evidence
+        The vehicle and what is computed for it.
+    values : mapping
+        Claim id (of :data:`THRESHOLDS`) -> the thresholds to try.
+
+    Returns
+    -------
+    dict of str to list of str
+        Columns ``claim`` (the statement, on the first row of each claim), ``threshold (ours)``, ``ours`` and
+        ``verdict``.
+
+    Raises
+    ------
+    ValueError
+        As :func:`sensitivity`.
+
+    Examples
+    --------
+    >>> import railride as rr
+    >>> t = sensitivity_table(Evidence(rr.PAPER_VEHICLE), {"comfort-close-below-80": [0.1, 0.2]})
+    >>> t["verdict"]
+    ['does not hold', 'holds']
+    >>> t["threshold (ours)"][0]
+    'largest spread called very close (N_MVZ): 0.1'
+    """
+    cols: dict[str, list[str]] = {"claim": [], "threshold (ours)": [], "ours": [], "verdict": []}
+    for claim_id, xs in values.items():
+        what = THRESHOLDS.get(claim_id, ("", ""))[1]
+        for i, (x, v) in enumerate(zip(xs, sensitivity(ev, claim_id, xs), strict=True)):
+            cols["claim"].append(v.claim.statement if i == 0 else "")
+            cols["threshold (ours)"].append(f"{what}: {formatting.sig(x, 2)}")
+            cols["ours"].append(v.ours)
+            cols["verdict"].append(v.status)
+    return cols
+
+
+# --------------------------------------------------------------------------- section 5, Fig. 9
+@claim("psd-c-bounce-dominant")
+def c_bounce_dominant(ev: Evidence) -> Finding:
+    """Share of the speeds (20–250 km/h, every 5 km/h) at which the highest PSD peak at C is the bounce peak.
+
+    Parameters
+    ----------
+    ev : Evidence
+        The vehicle and what is computed for it.
+
+    Returns
+    -------
+    Finding
+
+    Examples
+    --------
+    >>> import railride as rr
+    >>> c_bounce_dominant(Evidence(rr.PAPER_VEHICLE)).detail
+    'bounce at 41 of 47 speeds; pitch 3, bending 2, elsewhere 1'
+    """
+    b = dominant_bands(ev)[:, 0]
+    n = {name: int(np.sum(b == name)) for name in ("bounce", "pitch", "bending", "other")}
+    detail = f"bounce at {n['bounce']} of {b.size} speeds; pitch {n['pitch']}, bending {n['bending']}"
+    return Finding(n["bounce"] / b.size, f"{detail}, elsewhere {n['other']}")
+
+
+@claim("psd-bogies-rigid-dominant")
+def bogies_rigid_dominant(ev: Evidence) -> Finding:
+    """Share of the speeds at which the highest PSD peak above a bogie is the pitch or the bounce peak (the lower of
+    B1's and B2's).
+
+    Parameters
+    ----------
+    ev : Evidence
+        The vehicle and what is computed for it.
+
+    Returns
+    -------
+    Finding
+
+    Examples
+    --------
+    >>> import railride as rr
+    >>> bogies_rigid_dominant(Evidence(rr.PAPER_VEHICLE)).detail
+    'B1: 47 of 47 speeds (pitch 31); B2: 46 of 47 speeds (pitch 29)'
+    """
+    b = dominant_bands(ev)
+    parts, shares = [], []
+    for k in (1, 2):
+        rigid, pitch = int(np.isin(b[:, k], ("bounce", "pitch")).sum()), int(np.sum(b[:, k] == "pitch"))
+        shares.append(rigid / b.shape[0])
+        parts.append(f"{POINTS[k]}: {rigid} of {b.shape[0]} speeds (pitch {pitch})")
+    return Finding(min(shares), "; ".join(parts))
+
+
+def _bending_peaks(ev: Evidence, min_prominence: float) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """The high speeds of the scan, and the bending peak at C, B1, B2 at each (0 where there is none)."""
+    scan = _scan(ev)
+    fast = scan.speed_kmh >= HIGH_SPEED_KMH
+    lo, hi = resonance_bands(ev.frequencies())["bending"]
+    return scan.speed_kmh[fast], band_peak(scan.f_hz, scan.psd[fast], lo, hi, min_prominence=min_prominence)
+
+
+@claim("bending-peak-everywhere")
+def bending_peak_everywhere(ev: Evidence, *, min_prominence: float = PEAK_PROMINENCE) -> Finding:
+    """Share of the high speeds (200–250 km/h) with a bending peak in the PSD, at the point where it is lowest.
+
+    Parameters
+    ----------
+    ev : Evidence
+        The vehicle and what is computed for it.
+    min_prominence : float
+        Smallest prominence of a peak [decades].
+
+    Returns
+    -------
+    Finding
+
+    Examples
+    --------
+    >>> import railride as rr
+    >>> bending_peak_everywhere(Evidence(rr.PAPER_VEHICLE)).detail
+    'C at 9 of 11 speeds (none at 205, 210 km/h); B1 at 11; B2 at 11'
+    """
+    speeds, peaks = _bending_peaks(ev, min_prominence)
+    seen = peaks > 0
+    parts = []
+    for k, p in enumerate(POINTS):
+        text = f"{p} at {int(seen[:, k].sum())}" + (f" of {speeds.size} speeds" if k == 0 else "")
+        if not seen[:, k].all():
+            text += f" (none at {', '.join(f'{s:g}' for s in speeds[~seen[:, k]])} km/h)"
+        parts.append(text)
+    return Finding(float(seen.mean(axis=0).min()), "; ".join(parts))
+
+
+@claim("bending-weight-centre")
+def bending_weight_centre(ev: Evidence) -> Finding:
+    """The highest bending peak at C over 200–250 km/h, over the higher of those at B1 and B2.
+
+    Parameters
+    ----------
+    ev : Evidence
+        The vehicle and what is computed for it.
+
+    Returns
+    -------
+    Finding
+
+    Examples
+    --------
+    >>> import railride as rr
+    >>> f = bending_weight_centre(Evidence(rr.PAPER_VEHICLE))
+    >>> round(f.value, 2), f.holds
+    (2.23, True)
+    """
+    speeds, peaks = _bending_peaks(ev, PEAK_PROMINENCE)
+    top = peaks.max(axis=0)
+    other = float(top[1:].max())
+    ratio = float(top[0]) / other if other > 0 else (1e6 if top[0] > 0 else 0.0)
+    detail = ", ".join(f"{p} {formatting.sig(x, 3)}" for p, x in zip(POINTS, top, strict=True))
+    return Finding(ratio, f"highest bending peaks {detail} (m/s²)²/(rad/s)", holds=ratio > 1.0)
+
+
+# --------------------------------------------------------------------------- Fig. 10
+@claim("response-not-monotonic")
+def response_not_monotonic(ev: Evidence, *, min_prominence: float = FIG10_PROMINENCE) -> Finding:
+    """The fewest minima of any curve of Fig. 10 (the PSD at a resonance frequency against speed).
+
+    Parameters
+    ----------
+    ev : Evidence
+        The vehicle and what is computed for it.
+    min_prominence : float
+        Smallest depth of a minimum [decades].
+
+    Returns
+    -------
+    Finding
+
+    Examples
+    --------
+    >>> import railride as rr
+    >>> response_not_monotonic(Evidence(rr.PAPER_VEHICLE)).detail
+    'minima: C, 1.17 Hz 5; B1, 1.53 Hz 5; B2, 1.53 Hz 5; C, 8 Hz 21'
+    """
+    d = _fig10(ev)
+    counts = {d.label(p, m): len(local_minima(d.speed_kmh, d.curve(p, m), min_prominence=min_prominence))
+              for p, m in CURVES_FIG10}  # fmt: skip
+    fewest = min(counts.values())
+    detail = "minima: " + "; ".join(f"{k} {n}" for k, n in counts.items())
+    return Finding(fewest, detail, holds=fewest >= 1)
+
+
+def _match(ev: Evidence, i: int) -> Finding:
+    m = match_claims(ev)
+    n = len(m.claim)
+    detail = (
+        f"{m.k[i]} of {m.m[i]} minima within {formatting.fixed(m.window_kmh[i], 0)} km/h, "
+        f"{formatting.fixed(m.expected[i], 1)} expected at placebo scales; "
+        f"placebo p = {formatting.sig(m.p_placebo[i], 2)}, Holm p = {formatting.sig(m.p_holm[i], 2)} ({n} claims)"
+    )
+    return Finding(None, detail, holds=m.survives[i])
+
+
+@claim("minima-at-c-bounce")
+def minima_at_c_bounce(ev: Evidence) -> Finding:
+    """Whether the minima of the PSD at C at the bounce frequency sit at its filtering velocities (placebo test).
+
+    Parameters
+    ----------
+    ev : Evidence
+        The vehicle and what is computed for it.
+
+    Returns
+    -------
+    Finding
+
+    Examples
+    --------
+    >>> get_claim("minima-at-c-bounce").applies
+    'any'
+    """
+    return _match(ev, 0)
+
+
+@claim("minima-at-b1-pitch")
+def minima_at_b1_pitch(ev: Evidence) -> Finding:
+    """Whether the minima of the PSD at B1 at the pitch frequency sit at its filtering velocities (placebo test).
+
+    Parameters
+    ----------
+    ev : Evidence
+        The vehicle and what is computed for it.
+
+    Returns
+    -------
+    Finding
+
+    Examples
+    --------
+    >>> get_claim("minima-at-b1-pitch").expected
+    'does not hold'
+    """
+    return _match(ev, 1)
+
+
+@claim("minima-at-b2-pitch")
+def minima_at_b2_pitch(ev: Evidence) -> Finding:
+    """Whether the minima of the PSD at B2 at the pitch frequency sit at its filtering velocities (placebo test).
+
+    Parameters
+    ----------
+    ev : Evidence
+        The vehicle and what is computed for it.
+
+    Returns
+    -------
+    Finding
+
+    Examples
+    --------
+    >>> get_claim("minima-at-b2-pitch").expected
+    'does not hold'
+    """
+    return _match(ev, 2)
+
+
+@claim("minima-at-c-bending")
+def minima_at_c_bending(ev: Evidence) -> Finding:
+    """Whether the minima of the PSD at C at the bending frequency sit at its filtering velocities (placebo test).
+
+    Parameters
+    ----------
+    ev : Evidence
+        The vehicle and what is computed for it.
+
+    Returns
+    -------
+    Finding
+
+    Examples
+    --------
+    >>> get_claim("minima-at-c-bending").expected
+    'does not hold'
+    """
+    return _match(ev, 3)
+
+
+@claim("minima-at-comfort")
+def minima_at_comfort(ev: Evidence) -> Finding:
+    """Whether the minima of N_MVZ (C, B1, B2 pooled) sit at the filtering velocities of the three resonance
+    frequencies (placebo test).
+
+    Parameters
+    ----------
+    ev : Evidence
+        The vehicle and what is computed for it.
+
+    Returns
+    -------
+    Finding
+
+    Examples
+    --------
+    >>> get_claim("minima-at-comfort").section
+    5
+    """
+    return _match(ev, 4)
+
+
+def _bending_minima(ev: Evidence, min_prominence: float) -> NDArray[np.float64]:
+    d = _fig10(ev)
+    return local_minima(d.speed_kmh, d.curve("C", "bending"), min_prominence=min_prominence).x
+
+
+@claim("bending-filtering-to-200")
+def bending_filtering_to_200(ev: Evidence, *, min_prominence: float = FIG10_PROMINENCE) -> Finding:
+    """The highest minimum of the PSD at C at the bending frequency (Fig. 10c) [km/h].
+
+    Parameters
+    ----------
+    ev : Evidence
+        The vehicle and what is computed for it.
+    min_prominence : float
+        Smallest depth of a minimum [decades].
+
+    Returns
+    -------
+    Finding
+
+    Examples
+    --------
+    >>> import railride as rr
+    >>> round(bending_filtering_to_200(Evidence(rr.PAPER_VEHICLE)).value, 1)
+    202.7
+    """
+    x = _bending_minima(ev, min_prominence)
+    if x.size == 0:
+        return Finding(float(_fig10(ev).speed_kmh[0]), "no minimum at all: the value is the lowest speed of the sweep")
+    return Finding(float(x.max()), f"the highest of {x.size} minima at least {min_prominence:g} decades deep")
+
+
+def _in_band(x: NDArray[np.float64]) -> tuple[int, str]:
+    lo, hi = LOW_BAND_KMH
+    inside = int(np.sum((x >= lo) & (x <= hi)))
+    return inside, f"{int(np.sum(x < lo))} below {lo:g} km/h, {inside} at {lo:g}–{hi:g}, {int(np.sum(x > hi))} above"
+
+
+@claim("bending-minima-50-150")
+def bending_minima_50_150(ev: Evidence, *, min_prominence: float = FIG10_PROMINENCE) -> Finding:
+    """Share of the minima of the PSD at C at the bending frequency (Fig. 10c) that lie at 50–150 km/h.
+
+    Parameters
+    ----------
+    ev : Evidence
+        The vehicle and what is computed for it.
+    min_prominence : float
+        Smallest depth of a minimum [decades].
+
+    Returns
+    -------
+    Finding
+
+    Examples
+    --------
+    >>> import railride as rr
+    >>> bending_minima_50_150(Evidence(rr.PAPER_VEHICLE)).detail
+    '21 minima: 13 below 50 km/h, 7 at 50–150, 1 above'
+    """
+    x = _bending_minima(ev, min_prominence)
+    inside, text = _in_band(x)
+    return Finding(inside / x.size if x.size else 0.0, f"{x.size} minima: {text}")
+
+
+@claim("bending-velocities-50-150")
+def bending_velocities_50_150(ev: Evidence) -> Finding:
+    """Share of the filtering velocities at the bending frequency (eqs. 28–31, ``n <= 15``) within the sweep up to
+    200 km/h that lie at 50–150 km/h.
+
+    Parameters
+    ----------
+    ev : Evidence
+        The vehicle and what is computed for it.
+
+    Returns
+    -------
+    Finding
+
+    Examples
+    --------
+    >>> import railride as rr
+    >>> bending_velocities_50_150(Evidence(rr.PAPER_VEHICLE)).detail
+    '33 velocities at 20–200 km/h: 15 below 50 km/h, 16 at 50–150, 2 above'
+    """
+    lo = float(_fig10(ev).speed_kmh[0])
+    v = np.concatenate([f.speed_kmh for f in filtering_velocities(ev.vehicle, ev.frequencies()["bending"], FIG7_N_MAX)])
+    v = v[(v >= lo) & (v <= HIGH_SPEED_KMH)]
+    inside, text = _in_band(v)
+    return Finding(inside / v.size if v.size else 0.0, f"{v.size} velocities at {lo:g}–{HIGH_SPEED_KMH:g} km/h: {text}")
+
+
+# --------------------------------------------------------------------------- Fig. 11
+@claim("stiffer-range-expands")
+def stiffer_range_expands(ev: Evidence, *, min_prominence: float = FIG11_PROMINENCE) -> Finding:
+    """The highest minimum of the PSD at C at ``f_c`` (Fig. 11b) at the highest bending frequency over that at the
+    lowest; holds if it rises from each bending frequency to the next.
+
+    Parameters
+    ----------
+    ev : Evidence
+        The vehicle and what is computed for it.
+    min_prominence : float
+        Smallest depth of a minimum [decades].
+
+    Returns
+    -------
+    Finding
+
+    Examples
+    --------
+    >>> import railride as rr
+    >>> stiffer_range_expands(Evidence(rr.PAPER_VEHICLE)).detail
+    'highest minimum 180.5, 202.7, 223.8, 246.3 km/h at 7, 8, 9, 10 Hz'
+    """
+    t = bending_frequency_table(_fig11(ev), min_prominence=min_prominence)
+    top = np.nan_to_num(np.asarray(t["top_minimum_kmh"]), nan=0.0)
+    shown = ", ".join(formatting.fixed(x, 1) if x > 0 else "none" for x in top)
+    detail = f"highest minimum {shown} km/h at {', '.join(f'{x:g}' for x in t['bending_hz'])} Hz"
+    ratio = float(top[-1] / top[0]) if top[0] > 0 else 0.0
+    return Finding(ratio, detail, holds=bool(np.all(np.diff(top) > 0) and top[0] > 0))
+
+
+@claim("stiffer-bending-reduced")
+def stiffer_bending_reduced(ev: Evidence) -> Finding:
+    """The largest PSD at C at the bending frequency (20–250 km/h) at the highest bending frequency over that at the
+    lowest; holds if it falls from each bending frequency to the next.
+
+    Parameters
+    ----------
+    ev : Evidence
+        The vehicle and what is computed for it.
+
+    Returns
+    -------
+    Finding
+
+    Examples
+    --------
+    >>> import railride as rr
+    >>> f = stiffer_bending_reduced(Evidence(rr.PAPER_VEHICLE))
+    >>> round(f.value, 3), f.holds
+    (0.066, True)
+    """
+    t = bending_frequency_table(_fig11(ev))
+    peak = np.asarray(t["max_psd_at_fc"])
+    detail = ", ".join(formatting.sig(x, 2) for x in peak) + " (m/s²)²/(rad/s)"
+    return Finding(float(peak[-1] / peak[0]), f"largest PSD {detail}", holds=bool(np.all(np.diff(peak) < 0)))
+
+
+# --------------------------------------------------------------------------- Fig. 12
+@claim("comfort-rises")
+def comfort_rises(ev: Evidence) -> Finding:
+    """Share of the 1 km/h steps of Fig. 12 over which N_MVZ rises, at the point where it is lowest.
+
+    Parameters
+    ----------
+    ev : Evidence
+        The vehicle and what is computed for it.
+
+    Returns
+    -------
+    Finding
+
+    Examples
+    --------
+    >>> import railride as rr
+    >>> comfort_rises(Evidence(rr.PAPER_VEHICLE)).detail
+    'rising over 73 % of the steps at C, 97 % at B1, 80 % at B2; from 20 to 250 km/h x28, x19, x19'
+    """
+    n = _fig12(ev).n_mv
+    share = np.mean(np.diff(n, axis=1) > 0, axis=1)
+    rise = ", ".join(f"x{formatting.sig(x, 2)}" for x in n[:, -1] / n[:, 0])
+    d = _fig12(ev)
+    detail = f"rising over {_share(share[0])} of the steps at C, {_share(share[1])} at B1, {_share(share[2])} at B2"
+    return Finding(float(share.min()), f"{detail}; from {d.speed_kmh[0]:g} to {d.speed_kmh[-1]:g} km/h {rise}")
+
+
+def _comfort_minima(ev: Evidence, min_prominence: float = FIG12_PROMINENCE) -> dict[str, list]:
+    d, freq = _fig12(ev), ev.frequencies()
+    fams = [f for m in ("bounce", "pitch", "bending") for f in filtering_velocities(ev.vehicle, freq[m], FIG7_N_MAX)]
+    return comfort_minima(d.speed_kmh, d.n_mv, fams, min_prominence=min_prominence)
+
+
+@claim("comfort-minima-exist")
+def comfort_minima_exist(ev: Evidence, *, min_prominence: float = FIG12_PROMINENCE) -> Finding:
+    """The fewest local minima of N_MVZ against speed at any of C, B1, B2 (Fig. 12).
+
+    Parameters
+    ----------
+    ev : Evidence
+        The vehicle and what is computed for it.
+    min_prominence : float
+        Smallest depth of a minimum [units of N_MVZ].
+
+    Returns
+    -------
+    Finding
+
+    Examples
+    --------
+    >>> import railride as rr
+    >>> comfort_minima_exist(Evidence(rr.PAPER_VEHICLE)).detail
+    'minima at C 6 (deepest 0.257), B1 3 (deepest 0.004), B2 5 (deepest 0.224)'
+    """
+    rows = _comfort_minima(ev, min_prominence)
+    counts, parts = [], []
+    for p in POINTS:
+        depth = [d for c, d in zip(rows["curve"], rows["depth"], strict=True) if c == p]
+        counts.append(len(depth))
+        parts.append(f"{p} {len(depth)}" + (f" (deepest {formatting.fixed(max(depth), 3)})" if depth else ""))
+    return Finding(min(counts), "minima at " + ", ".join(parts), holds=min(counts) >= 1)
+
+
+@claim("comfort-minima-below-150")
+def comfort_minima_below_150(ev: Evidence) -> Finding:
+    """Share of the summed depth of the minima of N_MVZ (C, B1, B2) found at or below 150 km/h.
+
+    Parameters
+    ----------
+    ev : Evidence
+        The vehicle and what is computed for it.
+
+    Returns
+    -------
+    Finding
+
+    Examples
+    --------
+    >>> import railride as rr
+    >>> comfort_minima_below_150(Evidence(rr.PAPER_VEHICLE)).detail
+    'summed depth 0.640 at or below 150 km/h, 0.020 above'
+    """
+    rows = _comfort_minima(ev)
+    x, depth = np.asarray(rows["minimum_kmh"]), np.asarray(rows["depth"])
+    low, high = float(depth[x <= BELOW_150_KMH].sum()), float(depth[x > BELOW_150_KMH].sum())
+    detail = (
+        f"summed depth {formatting.fixed(low, 3)} at or below {BELOW_150_KMH:g} km/h, {formatting.fixed(high, 3)} above"
+    )
+    return Finding(low / (low + high) if low + high > 0 else 0.0, detail)
+
+
+@claim("comfort-close-below-80")
+def comfort_close_below_80(ev: Evidence, *, spread: float = CLOSE_SPREAD) -> Finding:
+    """The largest difference between the indices at C, B1 and B2 up to 80 km/h [units of N_MVZ].
+
+    Holds if it is at most ``spread`` and less than half the largest difference above 80 km/h.
+
+    Parameters
+    ----------
+    ev : Evidence
+        The vehicle and what is computed for it.
+    spread : float
+        The largest difference called "very close" [units of N_MVZ].
+
+    Returns
+    -------
+    Finding
+
+    Examples
+    --------
+    >>> import railride as rr
+    >>> comfort_close_below_80(Evidence(rr.PAPER_VEHICLE)).detail
+    'largest at 73 km/h, relative to the mean up to 40 % (at 20 km/h); above 80 km/h up to 0.620 (at 201 km/h)'
+    """
+    s = comfort_spread(_fig12(ev))
+    detail = (
+        f"largest at {s['v_abs_low']:g} km/h, relative to the mean up to {_share(s['rel_low'])} (at "
+        f"{s['v_rel_low']:g} km/h); above {LOW_SPLIT_KMH:g} km/h up to {formatting.fixed(s['abs_high'], 3)} "
+        f"(at {s['v_abs_high']:g} km/h)"
+    )
+    return Finding(s["abs_low"], detail, holds=s["abs_low"] <= spread and s["abs_low"] < 0.5 * s["abs_high"])
+
+
+@claim("comfort-bogies-highest")
+def comfort_bogies_highest(ev: Evidence) -> Finding:
+    """Share of the speeds above 80 km/h at which the highest of the three indices is at B1 or B2.
+
+    Parameters
+    ----------
+    ev : Evidence
+        The vehicle and what is computed for it.
+
+    Returns
+    -------
+    Finding
+
+    Examples
+    --------
+    >>> import railride as rr
+    >>> round(comfort_bogies_highest(Evidence(rr.PAPER_VEHICLE)).value, 3)
+    0.982
+    """
+    d = _fig12(ev)
+    share = comfort_spread(d)["share_bogie_top_high"]
+    n = int(np.sum(d.speed_kmh > LOW_SPLIT_KMH))
+    return Finding(share, f"at {int(round(share * n))} of {n} speeds above {LOW_SPLIT_KMH:g} km/h")
+
+
+def _gap(d: Fig12Data, speed: float) -> float:
+    i = int(np.argmin(np.abs(d.speed_kmh - speed)))
+    return float(d.n_mv[0, i] / d.n_mv[1:, i].mean() - 1.0)
+
+
+@claim("comfort-centre-comparable")
+def comfort_centre_comparable(ev: Evidence, *, within: float = COMPARABLE) -> Finding:
+    """How far the index at C is from the mean of B1 and B2 at the highest speed of Fig. 12 (a fraction).
+
+    Holds if it is within ``within`` there and closer than at 150 km/h (it *becomes* comparable).
+
+    Parameters
+    ----------
+    ev : Evidence
+        The vehicle and what is computed for it.
+    within : float
+        The largest gap called "comparable" (a fraction of the bogies' mean).
+
+    Returns
+    -------
+    Finding
+
+    Examples
+    --------
+    >>> import railride as rr
+    >>> comfort_centre_comparable(Evidence(rr.PAPER_VEHICLE)).detail
+    'C -0.8 % from the mean of B1 and B2 at 250 km/h, -36.5 % at 150 km/h'
+    """
+    d = _fig12(ev)
+    top, mid = _gap(d, float(d.speed_kmh[-1])), _gap(d, BELOW_150_KMH)
+    detail = f"C {formatting.percent(top, 1)} from the mean of B1 and B2 at {d.speed_kmh[-1]:g} km/h, "
+    detail += f"{formatting.percent(mid, 1)} at {BELOW_150_KMH:g} km/h"
+    return Finding(abs(top), detail, holds=abs(top) <= within and abs(top) < abs(mid))
+
 
 def _n_mv_250(ev: Evidence, point: str) -> Finding:
+    from railride.comfort import comfort_category
+
     value = float(getattr(ev.compute(comfort_index, SPEED_250_KMH, ev.track), point))
     return Finding(value, comfort_category(value))
 
@@ -85,3 +1257,269 @@ def n_mv_b2_250(ev: Evidence) -> Finding:
     2.02
     """
     return _n_mv_250(ev, "B2")
+
+
+@claim("ranking-250")
+def ranking_250(ev: Evidence) -> Finding:
+    """Whether the three indices at 250 km/h rank as the paper's do, C > B2 > B1.
+
+    Parameters
+    ----------
+    ev : Evidence
+        The vehicle and what is computed for it.
+
+    Returns
+    -------
+    Finding
+
+    Examples
+    --------
+    >>> import railride as rr
+    >>> ranking_250(Evidence(rr.PAPER_VEHICLE)).detail
+    'ours B2 > C > B1'
+    """
+    ci = ev.compute(comfort_index, SPEED_250_KMH, ev.track)
+    order = sorted(POINTS, key=lambda p: -getattr(ci, p))
+    return Finding(None, "ours " + " > ".join(order), holds=order == ["C", "B2", "B1"])
+
+
+# --------------------------------------------------------------------------- Fig. 13
+def _changes(ev: Evidence) -> tuple[Fig13Data, NDArray[np.float64]]:
+    d = _fig13(ev)
+    return d, np.array([np.ptp(d.cut(s), axis=0) for s in d.cut_speeds_kmh])  # (cut speed, point)
+
+
+@claim("bending-changes-comfort")
+def bending_changes_comfort(ev: Evidence) -> Finding:
+    """The smallest change of N_MVZ over the bending frequencies of Fig. 13 (7–10 Hz), over the points and the four
+    speeds of the figure [units of N_MVZ].
+
+    Parameters
+    ----------
+    ev : Evidence
+        The vehicle and what is computed for it.
+
+    Returns
+    -------
+    Finding
+
+    Examples
+    --------
+    >>> get_claim("bending-changes-comfort").rule
+    'the index changes by at least 0.01 over 7-10 Hz at every point and every speed of Fig. 13'
+    """
+    d, change = _changes(ev)
+    j, k = np.unravel_index(int(np.argmin(change)), change.shape)
+    detail = f"smallest at {POINTS[k]}, {d.cut_speeds_kmh[j]:g} km/h"
+    return Finding(float(change.min()), detail, holds=float(change.min()) >= VISIBLE_CHANGE)
+
+
+@claim("bending-change-at-c")
+def bending_change_at_c(ev: Evidence) -> Finding:
+    """The change of N_MVZ at C over the bending frequencies at the highest speed of Fig. 13, over the largest change
+    at any other point or speed.
+
+    Parameters
+    ----------
+    ev : Evidence
+        The vehicle and what is computed for it.
+
+    Returns
+    -------
+    Finding
+
+    Examples
+    --------
+    >>> get_claim("bending-change-at-c").where
+    'Section 5, on Fig. 13'
+    """
+    d, change = _changes(ev)
+    top = float(change[-1, 0])
+    rest = np.delete(change.ravel(), change.shape[1] * (change.shape[0] - 1))
+    detail = f"{formatting.fixed(top, 3)} at C, {d.cut_speeds_kmh[-1]:g} km/h; the next largest "
+    detail += formatting.fixed(rest.max(), 3)
+    return Finding(top / float(rest.max()), detail, holds=top > float(rest.max()))
+
+
+@claim("comfort-minima-move")
+def comfort_minima_move(ev: Evidence, *, rate: float = MOVING_RATE) -> Finding:
+    """Share of the minima of N_MVZ followed over at least 1 Hz of bending frequency whose speed rises with it at a
+    rate ``d ln V / d ln f_c`` above ``rate``.
+
+    Parameters
+    ----------
+    ev : Evidence
+        The vehicle and what is computed for it.
+    rate : float
+        The smallest rate of a minimum that moves with the bending frequency.
+
+    Returns
+    -------
+    Finding
+
+    Examples
+    --------
+    >>> get_claim("comfort-minima-move").criterion
+    'majority'
+    """
+    chains = minima_chains(_fig13(ev))
+    rates = np.array([c.rate for p in POINTS for c in chains[p]])
+    moving = int(np.sum(rates > rate))
+    detail = f"{moving} of {rates.size} minima followed over 1 Hz or more"
+    return Finding(moving / rates.size if rates.size else 0.0, detail)
+
+
+# --------------------------------------------------------------------------- section 6
+@claim("comfort-mainly-below-150")
+def comfort_mainly_below_150(ev: Evidence) -> Finding:
+    """Share of the minima of N_MVZ (C, B1, B2 together, Fig. 12) found at or below 150 km/h.
+
+    Parameters
+    ----------
+    ev : Evidence
+        The vehicle and what is computed for it.
+
+    Returns
+    -------
+    Finding
+
+    Examples
+    --------
+    >>> import railride as rr
+    >>> comfort_mainly_below_150(Evidence(rr.PAPER_VEHICLE)).detail
+    '13 of 14 minima'
+    """
+    x = np.asarray(_comfort_minima(ev)["minimum_kmh"])
+    below = int(np.sum(x <= BELOW_150_KMH))
+    return Finding(below / x.size if x.size else 0.0, f"{below} of {x.size} minima")
+
+
+@claim("filtering-visible-at-centre")
+def filtering_visible_at_centre(ev: Evidence) -> Finding:
+    """The deepest minimum of N_MVZ at C over the deepest at B1 and B2 (Fig. 12).
+
+    Parameters
+    ----------
+    ev : Evidence
+        The vehicle and what is computed for it.
+
+    Returns
+    -------
+    Finding
+
+    Examples
+    --------
+    >>> import railride as rr
+    >>> f = filtering_visible_at_centre(Evidence(rr.PAPER_VEHICLE))
+    >>> round(f.value, 2), f.holds
+    (1.14, True)
+    """
+    rows = _comfort_minima(ev)
+    deepest = {p: max([d for c, d in zip(rows["curve"], rows["depth"], strict=True) if c == p], default=0.0)
+               for p in POINTS}  # fmt: skip
+    other = max(deepest["B1"], deepest["B2"])
+    detail = ", ".join(f"{p} {formatting.fixed(x, 3)}" for p, x in deepest.items())
+    ratio = min(deepest["C"] / other, 1e6) if other > 0 else (1e6 if deepest["C"] > 0 else 0.0)
+    return Finding(ratio, f"deepest minima {detail}", holds=deepest["C"] > other)
+
+
+# --------------------------------------------------------------------------- the chapter's tables, as text columns
+def minima_table(cols: Mapping[str, Sequence], depth_unit: str = "decades") -> dict[str, list[str]]:
+    """The columns of :func:`fig10_minima` or :func:`comfort_minima` as text for a table, with human headers.
+
+    Parameters
+    ----------
+    cols : mapping
+        From :func:`fig10_minima` or :func:`comfort_minima`.
+    depth_unit : {"decades", "N_MVZ"}
+        The unit of the depth (decades of a PSD, or units of the comfort index: 3 decimals).
+
+    Returns
+    -------
+    dict of str to list of str
+
+    Examples
+    --------
+    >>> import railride as rr
+    >>> t = minima_table(fig10_minima(fig10_data(rr.PAPER_VEHICLE, speeds_kmh=np.linspace(120.0, 200.0, 801))))
+    >>> t["curve"][0], t["nearest"][0], t["distance (km/h)"][0]
+    ('C, 1.17 Hz', 'eq. (30), n = 0, 1.17 Hz', '0.1')
+    """
+    nearest = zip(cols["equation"], cols["n"], cols["f_hz"], strict=True)
+    return {
+        "curve": list(cols["curve"]),
+        "minimum (km/h)": [formatting.fixed(x, 1) for x in cols["minimum_kmh"]],
+        f"depth ({depth_unit})": [formatting.fixed(x, 1 if depth_unit == "decades" else 3) for x in cols["depth"]],
+        "nearest": [f"eq. ({e}), n = {n}, {formatting.sig(f, 3)} Hz" for e, n, f in nearest],
+        "predicted (km/h)": [formatting.fixed(x, 1) for x in cols["predicted_kmh"]],
+        "distance (km/h)": [formatting.fixed(x, 1) for x in cols["distance_kmh"]],
+    }
+
+
+def chains_table(cols: Mapping[str, Sequence]) -> dict[str, list[str]]:
+    """The columns of :func:`minima_chain_columns` as text for a table, with human headers.
+
+    Parameters
+    ----------
+    cols : mapping
+        From :func:`minima_chain_columns`.
+
+    Returns
+    -------
+    dict of str to list of str
+
+    Examples
+    --------
+    >>> import railride as rr
+    >>> c = MinimaChain(np.array([7.0, 8.0]), np.array([21.6, 21.6]))
+    >>> t = chains_table(minima_chain_columns({"B2": [c]}, rr.filtering_velocities(rr.PAPER_VEHICLE, 1.17)))
+    >>> t["f_c (Hz)"], t["speed (km/h)"], t["rate"]
+    (['7.0–8.0'], ['21.6 → 21.6'], ['0.00'])
+    """
+    rows = list(
+        zip(cols["fc_first_hz"], cols["fc_last_hz"], cols["speed_first_kmh"], cols["speed_last_kmh"], strict=True)
+    )
+    nearest = zip(cols["equation"], cols["n"], cols["f_hz"], strict=True)
+    return {
+        "point": list(cols["point"]),
+        "f_c (Hz)": [f"{formatting.fixed(a, 1)}–{formatting.fixed(b, 1)}" for a, b, _, _ in rows],
+        "speed (km/h)": [f"{formatting.fixed(x, 1)} → {formatting.fixed(y, 1)}" for _, _, x, y in rows],
+        "rate": [formatting.fixed(r, 2) for r in cols["rate"]],
+        "nearest at bounce/pitch freq.": [f"eq. ({e}), n = {n}, {formatting.sig(f, 3)} Hz" for e, n, f in nearest],
+        "its speed (km/h)": [formatting.fixed(x, 1) for x in cols["predicted_kmh"]],
+    }
+
+
+def bending_table(table: Mapping[str, Sequence]) -> dict[str, list[str]]:
+    """:func:`bending_frequency_table` as text for a table: one row per quantity, one column per bending frequency.
+
+    Parameters
+    ----------
+    table : mapping
+        From :func:`bending_frequency_table`.
+
+    Returns
+    -------
+    dict of str to list of str
+
+    Examples
+    --------
+    >>> import railride as rr
+    >>> t = bending_table(bending_frequency_table(fig11_data(rr.PAPER_VEHICLE, bending_hz=[8.0], f_hz=[8.0],
+    ...                                                      speeds_kmh=np.linspace(150.0, 250.0, 2001))))
+    >>> list(t), t["8 Hz"][0], t["8 Hz"][3]
+    (['quantity (PSD in (m/s²)²/(rad/s))', '8 Hz'], '3.016', '202.7')
+    """
+    rows = {
+        "EI (10⁹ N m²)": [formatting.fixed(x / 1e9, 3) for x in table["ei_Nm2"]],
+        "peak PSD at C near f_c, panel (a)": [formatting.sig(x, 3) for x in table["peak_psd_near_fc"]],
+        "largest PSD at C at f_c, all speeds": [formatting.sig(x, 3) for x in table["max_psd_at_fc"]],
+        "highest minimum of (b) (km/h)": [
+            "none" if np.isnan(x) else formatting.fixed(x, 1) for x in table["top_minimum_kmh"]
+        ],
+        "eq. (30), n = 2 (km/h)": [formatting.fixed(x, 1) for x in table["v30_n2_kmh"]],
+    }
+    out = {"quantity (PSD in (m/s²)²/(rad/s))": list(rows)}
+    for i, fb in enumerate(table["bending_hz"]):
+        out[f"{fb:g} Hz"] = [r[i] for r in rows.values()]
+    return out

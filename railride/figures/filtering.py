@@ -35,6 +35,7 @@ from railride.vehicle import PAPER_VEHICLE, Vehicle, checked_vehicle  # noqa: F4
 __all__ = [
     "FIGURES",
     "FREQUENCY_STYLE",
+    "EQUATION_STYLE",
     "SIMULATION_SPEEDS_KMH",
     "BogiePlaneData",
     "PlaneSketchData",
@@ -59,7 +60,8 @@ SIMULATION_SPEEDS_KMH = (20.0, 250.0)
 FREQUENCY_STYLE = {"bounce": ("o", "#1f5a99"), "pitch": ("s", "#c0392b"), "bending": ("^", "#2e8b57")}
 """Marker and colour of each carbody resonance frequency in Figs. 7–8."""
 
-_EQ_COLOR = {28: "#8e44ad", 29: "#d68910", 30: "0.25", 31: "#7f8c8d"}
+EQUATION_STYLE = {28: ("#8e44ad", "-"), 29: ("#d68910", "-"), 30: ("0.25", "--"), 31: ("#7f8c8d", ":")}
+"""Colour and line style of each family of filtering velocities, eqs. (28)–(31), in every figure that marks them."""
 _WHEEL, _PLANE, _RAIL = "#1f5a99", "#c0392b", "0.45"
 _AMPLITUDE, _RADIUS = 0.22, 0.32  # drawing scale of Fig. 4 only [m]: the irregularity is exaggerated
 _LIFT, _WHEEL_RADIUS = 0.45, 0.42  # drawing scale of Figs. 5-6 only [m]
@@ -730,13 +732,14 @@ def mark_families(ax, families: Sequence[FilterFamily], low: float, high: float)
             "|",
             ms=7,
             mew=1.3,
-            color=_EQ_COLOR[fam.equation],
+            color=EQUATION_STYLE[fam.equation][0],
             transform=ax.get_xaxis_transform(),
             label=f"eq. ({fam.equation})",
         )
         if fam.equation in (30, 31):
             for speed in inside:
-                ax.axvline(speed, color=_EQ_COLOR[fam.equation], lw=0.5, alpha=0.35, ls="--" if row == 2 else ":")
+                color, ls = EQUATION_STYLE[fam.equation]
+                ax.axvline(speed, color=color, lw=0.5, alpha=0.35, ls=ls)
 
 
 FIGURES: dict[str, PaperFigure] = {

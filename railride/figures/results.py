@@ -4,9 +4,11 @@ Each ``figNN_data(vehicle, ...)`` computes what the paper's Fig. NN shows for
 any vehicle, each ``plot_figNN(data)`` draws it. The resonance frequencies at
 which Figs. 9–10 are cut come from :func:`railride.paper.resonance_frequencies`
 (the paper's 1.17, 1.53 and 8 Hz for Table 1, the vehicle's own modes
-otherwise). The tables the chapter reads off the figures (the minima and the
-filtering velocity nearest each one) are computed here too, as columns, so
-that the notebook only shows them.
+otherwise). Every comfort index is solved on a grid built for its vehicle
+(:func:`railride.comfort_grid`). What the chapter reads off the figures (the
+minima, the filtering velocity nearest each one, the verdicts on the paper's
+statements) is computed in :mod:`railride.claims.results`; the readings that
+are physics live in :mod:`railride.analysis` and :mod:`railride.geometric`.
 """
 
 from __future__ import annotations
@@ -16,31 +18,36 @@ from dataclasses import dataclass
 
 import matplotlib.pyplot as plt
 import numpy as np
+from matplotlib.lines import Line2D
+from matplotlib.ticker import FixedFormatter, FixedLocator, NullFormatter, NullLocator
 from numpy.typing import NDArray
 
-from railride.analysis import MinimaChain, local_minima, match_filtering_velocities, track_minima
+from railride import _checks
+from railride.analysis import local_minima
 from railride.comfort import comfort_grid, comfort_index
 from railride.figures.base import PaperFigure
-from railride.figures.filtering import mark_families
-from railride.geometric import FilterFamily, filtering_family, filtering_velocities
-from railride.paper import PAPER_ITEMS, published_values, resonance_frequencies
+from railride.figures.filtering import EQUATION_STYLE, mark_families
+from railride.geometric import FilterFamily, filtering_family, filtering_velocities, n_max_below
+from railride.paper import PAPER_ITEMS, is_paper_vehicle, resonance_frequencies
 from railride.plotting import POINT_COLORS, paper_figure, styled
 from railride.response import POINTS, PointTransfer, acceleration_psd, point_transfer
-from railride.vehicle import PAPER_VEHICLE, Vehicle, checked_vehicle
+from railride.vehicle import PAPER_VEHICLE, Vehicle, checked_vehicle  # noqa: F401 (PAPER_VEHICLE: the doctests)
 
 __all__ = [
     "FIGURES",
+    "BOOK_FIGURES",
     "F_FIG9_HZ",
     "SPEEDS_FIG10_KMH",
     "SPEEDS_FIG12_KMH",
     "BENDING_HZ_FIG11",
     "BENDING_HZ_FIG13",
+    "CURVES_FIG10",
+    "N_MAX",
     "Fig09Data",
     "Fig10Data",
     "Fig11Data",
     "Fig12Data",
     "Fig13Data",
-    "PeakScan",
     "fig09_data",
     "fig10_data",
     "fig11_data",
@@ -52,16 +59,6 @@ __all__ = [
     "plot_fig12",
     "plot_fig13",
     "plot_nmv_minima",
-    "resonance_bands",
-    "dominant_peaks",
-    "fig10_minima",
-    "comfort_minima",
-    "comfort_spread",
-    "outer_phase_rate",
-    "n_max_below",
-    "bending_frequency_table",
-    "minima_chains",
-    "minima_chain_columns",
 ]
 
 F_FIG9_HZ = np.linspace(0.2, 20.0, 1981)
@@ -80,23 +77,31 @@ BENDING_HZ_FIG13 = tuple(float(x) for x in np.round(np.arange(7.0, 10.001, 0.1),
 """The bending frequencies of Fig. 13 [Hz]: the paper's 7–10 Hz, in 0.1 Hz steps."""
 
 N_MAX = 30
-"""Largest ``n`` of the predicted filtering velocities: each of eqs. (28)–(31) at 8 Hz reaches below 20 km/h."""
+"""Smallest ``n_max`` of the predicted filtering velocities of Fig. 10 (raised where eqs. (28)–(31) at the bending
+frequency need more to reach the lowest speed of the sweep, :func:`railride.geometric.n_max_below`)."""
+
+CURVES_FIG10 = (("C", "bounce"), ("B1", "pitch"), ("B2", "pitch"), ("C", "bending"))
+"""The curves of Fig. 10: (point, resonance), each mode at the point where it matters most."""
+
+SPEED_TICKS_KMH = (20, 30, 50, 100, 150, 200, 250)
+"""Labelled speeds of the logarithmic speed axes (Figs. 10, 11(b))."""
 
 _MODES = ("bounce", "pitch", "bending")
 
 
 def _speeds(name: str, speeds_kmh: object) -> NDArray[np.float64]:
-    s = np.asarray(speeds_kmh, dtype=float).ravel()
-    if s.size == 0 or not np.all(np.isfinite(s)) or np.any(s <= 0):
-        raise ValueError(f"{name} must hold finite speeds > 0 km/h")
-    return s
+    return np.ravel(_checks.speed_kmh(speeds_kmh, name))
 
 
-def _bending(name: str, bending_hz: object) -> NDArray[np.float64]:
-    b = np.asarray(bending_hz, dtype=float).ravel()
-    if b.size == 0 or not np.all(np.isfinite(b)) or np.any(b <= 0) or np.any(np.diff(b) <= 0):
-        raise ValueError(f"{name} must hold strictly increasing, finite frequencies > 0 Hz")
-    return b
+def _log_speed_axis(ax, lo: float, hi: float) -> None:
+    """A logarithmic speed axis from ``lo`` to ``hi`` km/h, labelled at the round speeds of :data:`SPEED_TICKS_KMH`."""
+    ax.set_xscale("log")
+    ax.set_xlim(lo, hi)
+    ticks = [t for t in SPEED_TICKS_KMH if lo <= t <= hi]
+    ax.xaxis.set_major_locator(FixedLocator(ticks))
+    ax.xaxis.set_major_formatter(FixedFormatter([f"{t:g}" for t in ticks]))
+    ax.xaxis.set_minor_locator(NullLocator())
+    ax.xaxis.set_minor_formatter(NullFormatter())
 
 
 def _resonances(vehicle: Vehicle, freq: Mapping[str, float] | None) -> dict[str, float]:
@@ -312,9 +317,11 @@ def plot_fig09(data: Fig09Data, *, ax=None):
     ['(a) point C', '(b) point B1', '(c) point B2']
     >>> [len(ax.get_lines()) for ax in fig.axes]  # two speeds and three resonance markers per panel
     [5, 5, 5]
+    >>> [t.get_text() for t in fig.legends[0].get_texts()]  # below the panels, clear of the data
+    ['100 km/h', '200 km/h', 'carbody modes: 1.17, 1.53, 8 Hz']
     >>> plt.close(fig)
     """
-    fig, ax = paper_figure(9, 3, 1, height_in=6.9, ax=ax, sharex=True, sharey=True)
+    fig, ax = paper_figure(9, 3, 1, height_in=7.4, ax=ax, sharex=True, sharey=True)
     shades = plt.cm.viridis(np.linspace(0.0, 0.85, data.speed_kmh.size))
     for k, point in enumerate(POINTS):
         for j, speed in enumerate(data.speed_kmh):
@@ -326,217 +333,14 @@ def plot_fig09(data: Fig09Data, *, ax=None):
     ax[-1].set_xlabel("frequency (Hz)")
     ax[-1].set_xlim(data.f_hz[0], data.f_hz[-1])
     ax[0].set_ylim(1e-8, 1.0)
-    ax[-1].legend(loc="lower left", ncol=3)
+    handles = ax[0].get_lines()[: data.speed_kmh.size]
+    resonances = ", ".join(f"{x:.3g}" for x in data.resonances_hz.values())
+    handles.append(Line2D([], [], color="0.55", ls=":", lw=0.8, label=f"carbody modes: {resonances} Hz"))
+    fig.legend(handles=handles, loc="outside lower center", ncol=3)
     return fig
 
 
-def resonance_bands(freq: Mapping[str, float]) -> dict[str, tuple[float, float]]:
-    """Frequency bands that name the mode a spectral peak belongs to [Hz].
-
-    Bounce and pitch are split halfway between their frequencies, and each band
-    is as wide on its far side (``[2 b − m, m)`` and ``[m, 2 p − m)`` with
-    ``m = (b + p) / 2``); the bending band is ``f_bending ± 1.5`` Hz. For the
-    paper's 1.17, 1.53 and 8 Hz: 0.99–1.35, 1.35–1.71 and 6.5–9.5 Hz.
-
-    Parameters
-    ----------
-    freq : mapping
-        ``{"bounce": f, "pitch": f, "bending": f}`` [Hz], with bounce < pitch.
-
-    Returns
-    -------
-    dict
-        ``{"bounce": (lo, hi), "pitch": (lo, hi), "bending": (lo, hi)}``.
-
-    Raises
-    ------
-    ValueError
-        If the bounce frequency is not below the pitch frequency, or a band would start at or below 0.
-
-    Examples
-    --------
-    >>> {k: tuple(round(x, 2) for x in b) for k, b in resonance_bands({"bounce": 1.17, "pitch": 1.53,
-    ...                                                                 "bending": 8.0}).items()}
-    {'bounce': (0.99, 1.35), 'pitch': (1.35, 1.71), 'bending': (6.5, 9.5)}
-    """
-    b, p, c = (float(freq[k]) for k in _MODES)
-    if not 0 < b < p:
-        raise ValueError(f"need 0 < bounce < pitch frequency, got {b!r} and {p!r} Hz")
-    m = 0.5 * (b + p)
-    bands = {"bounce": (2 * b - m, m), "pitch": (m, 2 * p - m), "bending": (c - 1.5, c + 1.5)}
-    if min(lo for lo, _ in bands.values()) <= 0:
-        raise ValueError(f"a band starts at or below 0 Hz: {bands}")
-    return bands
-
-
-@dataclass(frozen=True)
-class PeakScan:
-    """Frequency of the highest PSD peak at each point, speed by speed, and the band it falls in.
-
-    Attributes
-    ----------
-    speed_kmh : ndarray, shape (n_v,)
-    f_top_hz : ndarray, shape (n_v, 3)
-    band : ndarray of str, shape (n_v, 3)
-        ``"bounce"``, ``"pitch"``, ``"bending"`` or ``"other"``.
-
-    Examples
-    --------
-    >>> scan = dominant_peaks(PAPER_VEHICLE, speeds_kmh=[60.0, 250.0])
-    >>> scan.f_top_hz.shape  # (speed, point C/B1/B2)
-    (2, 3)
-    >>> scan.band.tolist()  # bounce rules the centre C, pitch the front bogie B1
-    [['bounce', 'pitch', 'bounce'], ['bounce', 'pitch', 'pitch']]
-    """
-
-    speed_kmh: NDArray[np.float64]
-    f_top_hz: NDArray[np.float64]
-    band: NDArray[np.str_]
-
-    def counts(self) -> dict[str, list[int]]:
-        """At how many speeds each band holds the highest peak, point by point.
-
-        Returns
-        -------
-        dict of str to list of int
-            ``{point: [n bounce, n pitch, n bending, n other]}``; each list sums to ``n_v``.
-
-        Examples
-        --------
-        >>> dominant_peaks(PAPER_VEHICLE, speeds_kmh=[60.0, 250.0]).counts()
-        {'C': [2, 0, 0, 0], 'B1': [0, 2, 0, 0], 'B2': [1, 1, 0, 0]}
-        """
-        names = ("bounce", "pitch", "bending", "other")
-        return {p: [int(np.sum(self.band[:, k] == n)) for n in names] for k, p in enumerate(POINTS)}
-
-
-def dominant_peaks(
-    vehicle: Vehicle,
-    *,
-    speeds_kmh: Sequence[float] = tuple(np.arange(20.0, 250.01, 5.0)),
-    f_hz: Sequence[float] | None = None,
-    track: str = "low",
-    freq: Mapping[str, float] | None = None,
-) -> PeakScan:
-    """Where the highest peak of the acceleration PSD lies at each point and speed.
-
-    Parameters
-    ----------
-    vehicle : Vehicle
-    speeds_kmh : sequence of float
-        Default 20–250 km/h in 5 km/h steps.
-    f_hz : sequence of float, optional
-        Frequency grid; default :data:`F_FIG9_HZ`.
-    track : {"low", "high"}
-    freq : mapping, optional
-        Resonance frequencies naming the bands (:func:`resonance_bands`); default
-        :func:`railride.paper.resonance_frequencies` of the vehicle.
-
-    Returns
-    -------
-    PeakScan
-
-    Examples
-    --------
-    >>> scan = dominant_peaks(PAPER_VEHICLE, speeds_kmh=[60.0])
-    >>> str(scan.band[0, 0])  # the centre of the carbody: bounce
-    'bounce'
-    """
-    v = checked_vehicle("vehicle", vehicle)
-    f = F_FIG9_HZ if f_hz is None else np.asarray(f_hz, dtype=float)
-    s = _speeds("speeds_kmh", speeds_kmh)
-    bands = resonance_bands(_resonances(v, freq))
-    f_top = f[np.argmax(acceleration_psd(point_transfer(v, f), s, track), axis=-1)]
-    band = np.full(f_top.shape, "other", dtype="<U7")
-    for name, (lo, hi) in reversed(list(bands.items())):  # the first band listed wins an overlap
-        band[(f_top >= lo) & (f_top < hi)] = name
-    return PeakScan(s, f_top, band)
-
-
 # --------------------------------------------------------------------------- Fig. 10
-
-
-def n_max_below(vehicle: Vehicle, f_hz: float, speed_kmh: float, *, at_least: int = N_MAX) -> int:
-    """The smallest ``n_max`` (and at least ``at_least``) for which every family of eqs. (28)–(31) at ``f_hz``
-    reaches below ``speed_kmh``.
-
-    The slowest family to come down is eq. (31), ``V = 2 a_c f / n``: it is below ``V_0``
-    once ``n > 2 a_c f / V_0``; eqs. (28)–(30) are then below too (``a_b < a_c``,
-    ``4 a f / (2n + 1) < 2 a_c f / n``).
-
-    Parameters
-    ----------
-    vehicle : Vehicle
-    f_hz : float
-        Frequency [Hz], > 0.
-    speed_kmh : float
-        Speed every family must reach below [km/h], > 0.
-    at_least : int
-        Lower bound of the result (the chapter's default :data:`N_MAX`).
-
-    Returns
-    -------
-    int
-
-    Raises
-    ------
-    ValueError
-        If the result would exceed the largest ``n_max`` that
-        :func:`railride.filtering_velocities` accepts.
-
-    Examples
-    --------
-    >>> n_max_below(PAPER_VEHICLE, 8.0, 20.0, at_least=1)  # 2 a_c f = 547.2 km/h
-    28
-    >>> fams = filtering_velocities(PAPER_VEHICLE, 8.0, 28)
-    >>> bool(max(f.speed_kmh.min() for f in fams) < 20.0)
-    True
-    """
-    from railride.geometric import N_MAX_LIMIT
-
-    v = checked_vehicle("vehicle", vehicle)
-    s = float(_speeds("speed_kmh", speed_kmh)[0])
-    v31_1 = filtering_family(v, f_hz, 31, 1).speed_kmh[0]  # 2 a_c f
-    n = max(int(np.floor(v31_1 / s)) + 1, int(at_least))
-    if n > N_MAX_LIMIT:
-        raise ValueError(f"reaching below {s} km/h at {f_hz} Hz needs n_max = {n} > {N_MAX_LIMIT}")
-    return n
-
-
-def outer_phase_rate(vehicle: Vehicle, f_hz: float, speed_kmh: float) -> float:
-    """How fast the phase ``omega d_1 / V`` of the outer wheelset changes with speed [rad per km/h].
-
-    ``|d(omega d / V)/dV| = omega |d| / V²`` for the outermost wheelset ``|d| = a_c + a_b``
-    (eq. 1), per km/h of speed: the step a speed grid must resolve to follow a
-    response against speed.
-
-    Parameters
-    ----------
-    vehicle : Vehicle
-    f_hz : float
-        Frequency [Hz], > 0.
-    speed_kmh : float
-        Speed [km/h], > 0.
-
-    Returns
-    -------
-    float
-
-    Examples
-    --------
-    >>> round(outer_phase_rate(PAPER_VEHICLE, 8.0, 20.0), 3)  # 2 pi 8 Hz * 10.6 m / (5.56 m/s)^2 / 3.6
-    4.877
-    """
-    from railride._checks import positive_scalar, speed_ms
-
-    v = checked_vehicle("vehicle", vehicle)
-    omega = 2 * np.pi * positive_scalar("f_hz", f_hz, "Hz")
-    d = float(np.max(np.abs(v.wheelset_offsets)))
-    return float(omega * d / speed_ms(speed_kmh) ** 2 * speed_ms(1.0))
-
-
-CURVES_FIG10 = (("C", "bounce"), ("B1", "pitch"), ("B2", "pitch"), ("C", "bending"))
-"""The curves of Fig. 10: (point, resonance), each mode at the point where it matters most."""
 
 
 @dataclass(frozen=True)
@@ -657,7 +461,7 @@ def fig10_data(
     track: str = "low",
     speeds_kmh: Sequence[float] | None = None,
     freq: Mapping[str, float] | None = None,
-    n_max: int = N_MAX,
+    n_max: int | None = None,
 ) -> Fig10Data:
     """The PSD at the carbody resonance frequencies against speed (Fig. 10).
 
@@ -670,8 +474,9 @@ def fig10_data(
     freq : mapping, optional
         ``{"bounce", "pitch", "bending"}`` frequencies [Hz]; default
         :func:`railride.paper.resonance_frequencies` of the vehicle.
-    n_max : int
-        Largest ``n`` of the filtering velocities.
+    n_max : int, optional
+        Largest ``n`` of the filtering velocities; default :data:`N_MAX`, or more where every family at the
+        bending frequency needs more to reach below the lowest speed (:func:`railride.geometric.n_max_below`).
 
     Returns
     -------
@@ -682,10 +487,15 @@ def fig10_data(
     >>> d = fig10_data(PAPER_VEHICLE, speeds_kmh=[100.0, 200.0])
     >>> d.psd.shape, d.label("C", "bounce")
     ((2, 3, 3), 'C, 1.17 Hz')
+    >>> stiff = PAPER_VEHICLE.with_bending_frequency(12.0)  # its coupled bending mode: 12.1 Hz
+    >>> fig10_data(stiff, speeds_kmh=[20.0, 250.0]).n_max  # the first n with 2 a_c f / n < 20 km/h
+    42
     """
     v = checked_vehicle("vehicle", vehicle)
     fr = _resonances(v, freq)
     s = SPEEDS_FIG10_KMH if speeds_kmh is None else _speeds("speeds_kmh", speeds_kmh)
+    if n_max is None:
+        n_max = n_max_below(v, fr["bending"], float(np.min(s)), at_least=N_MAX)
     tr = point_transfer(v, [fr[m] for m in _MODES])
     fams = {m: filtering_velocities(v, fr[m], n_max) for m in _MODES}
     return Fig10Data(np.asarray(s, dtype=float), fr, acceleration_psd(tr, s, track), fams, tr, track, int(n_max))
@@ -711,11 +521,13 @@ def plot_fig10(data: Fig10Data, *, ax=None):
     >>> fig = plot_fig10(fig10_data(PAPER_VEHICLE, speeds_kmh=np.linspace(100.0, 200.0, 11)))
     >>> [ax.get_title() for ax in fig.axes]
     ['(a) bounce frequency 1.17 Hz', '(b) pitch frequency 1.53 Hz', '(c) bending frequency 8 Hz']
-    >>> [t.get_text() for t in fig.axes[1].get_legend().get_texts()][-2:]
-    ['PSD at B1, 1.53 Hz', 'PSD at B2, 1.53 Hz']
+    >>> [t.get_text() for t in fig.legends[0].get_texts()]  # one legend, below the panels
+    ['PSD at C', 'PSD at B1', 'PSD at B2', 'eq. (28)', 'eq. (29)', 'eq. (30)', 'eq. (31)']
+    >>> fig.axes[0].get_xscale()  # the filtering velocities crowd as 1/n: a logarithmic speed axis keeps them apart
+    'log'
     >>> plt.close(fig)
     """
-    fig, ax = paper_figure(10, 3, 1, height_in=7.3, ax=ax, sharex=True)
+    fig, ax = paper_figure(10, 3, 1, height_in=7.8, ax=ax, sharex=True)
     lo, hi = float(data.speed_kmh[0]), float(data.speed_kmh[-1])
     for axis, (tag, mode) in zip(ax, (("a", "bounce"), ("b", "pitch"), ("c", "bending")), strict=True):
         mark_families(axis, data.families[mode], lo, hi)
@@ -726,62 +538,21 @@ def plot_fig10(data: Fig10Data, *, ax=None):
                     data.curve(point, mode),
                     color=POINT_COLORS[point],
                     lw=1.5,
-                    label=f"PSD at {data.label(point, mode)}",
+                    label=f"PSD at {point}",
                 )
         axis.set_title(f"({tag}) {mode} frequency {data.resonances_hz[mode]:.3g} Hz")
         axis.set_ylabel("PSD ((m/s²)²/(rad/s))")
         bottom, top = axis.get_ylim()
         axis.set_ylim(bottom, top * 30)  # head room for the rows of ticks
-        axis.legend(loc="lower right", ncol=3, fontsize=9)
+        _log_speed_axis(axis, lo, hi)
     ax[-1].set_xlabel("speed (km/h)")
-    ax[-1].set_xlim(lo, hi)
+    handles = {}
+    for axis in ax:
+        for line in axis.get_lines():
+            handles.setdefault(line.get_label(), line)
+    order = [f"PSD at {p}" for p in POINTS] + [f"eq. ({eq})" for eq in EQUATION_STYLE]
+    fig.legend(handles=[handles[k] for k in order if k in handles], loc="outside lower center", ncol=4)
     return fig
-
-
-def fig10_minima(data: Fig10Data, *, min_prominence: float = 0.3) -> dict[str, list]:
-    """Minima of each curve of Fig. 10 and the nearest filtering velocity at the same frequency.
-
-    Parameters
-    ----------
-    data : Fig10Data
-    min_prominence : float
-        Smallest depth of a minimum, in decades of the PSD.
-
-    Returns
-    -------
-    dict of str to list
-        Columns ``curve, point, mode, minimum_kmh, equation, n, predicted_kmh, distance_kmh, depth_decades``.
-
-    Examples
-    --------
-    >>> rows = fig10_minima(fig10_data(PAPER_VEHICLE, speeds_kmh=np.linspace(120.0, 200.0, 801)))
-    >>> [(c, e, n) for c, e, n in zip(rows["curve"], rows["equation"], rows["n"]) if c.endswith("1.17 Hz")]
-    [('C, 1.17 Hz', 30, 0)]
-    """
-    names = ("curve", "point", "mode", "minimum_kmh", "equation", "n", "predicted_kmh", "distance_kmh", "depth_decades")
-    cols: dict[str, list] = {k: [] for k in names}
-    for point, mode in CURVES_FIG10:
-        minima = local_minima(data.speed_kmh, data.curve(point, mode), min_prominence=min_prominence)
-        if len(minima) == 0:
-            continue
-        for m, depth in zip(match_filtering_velocities(minima.x, data.families[mode]), minima.prominence, strict=True):
-            for k, val in zip(
-                names,
-                (
-                    data.label(point, mode),
-                    point,
-                    mode,
-                    m.speed_kmh,
-                    m.equation,
-                    m.n,
-                    m.predicted_kmh,
-                    m.distance_kmh,
-                    float(depth),
-                ),
-                strict=True,
-            ):
-                cols[k].append(val)
-    return cols
 
 
 # --------------------------------------------------------------------------- Fig. 11
@@ -884,7 +655,7 @@ def fig11_data(
     (2, 2)
     """
     v = checked_vehicle("vehicle", vehicle)
-    fb = _bending("bending_hz", bending_hz)
+    fb = _checks.frequency_grid("bending_hz", bending_hz)
     f = F_FIG9_HZ if f_hz is None else np.asarray(f_hz, dtype=float)
     s = SPEEDS_FIG10_KMH if speeds_kmh is None else _speeds("speeds_kmh", speeds_kmh)
     sp = float(_speeds("spectrum_speed_kmh", spectrum_speed_kmh)[0])
@@ -918,11 +689,11 @@ def plot_fig11(data: Fig11Data, *, ax=None):
     >>> fig = plot_fig11(d)
     >>> [len(ax.get_lines()) for ax in fig.axes]  # one line per bending frequency in each panel
     [2, 2]
-    >>> [t.get_text() for t in fig.axes[0].get_legend().get_texts()]
+    >>> [t.get_text() for t in fig.legends[0].get_texts()]
     ['$f_c$ = 7 Hz', '$f_c$ = 10 Hz']
     >>> plt.close(fig)
     """
-    fig, ax = paper_figure(11, 2, 1, height_in=5.6, ax=ax)
+    fig, ax = paper_figure(11, 2, 1, height_in=5.9, ax=ax)
     shades = plt.cm.plasma(np.linspace(0.0, 0.8, data.bending_hz.size))
     for fb, spec, at, col in zip(data.bending_hz, data.spectrum, data.at_bending, shades, strict=True):
         ax[0].semilogy(data.f_hz, spec[0], color=col, label=f"$f_c$ = {fb:g} Hz")
@@ -930,81 +701,14 @@ def plot_fig11(data: Fig11Data, *, ax=None):
     ax[0].set_xlim(max(data.f_hz[0], data.bending_hz[0] - 3.0), min(data.f_hz[-1], data.bending_hz[-1] + 2.0))
     ax[0].set_ylim(1e-6, 0.1)
     ax[0].set_xlabel("frequency (Hz)")
-    ax[0].set_ylabel("PSD at C ((m/s²)²/(rad/s))")
+    ax[0].set_ylabel("PSD ((m/s²)²/(rad/s))")
     ax[0].set_title(f"(a) PSD at C, {data.spectrum_speed_kmh:.0f} km/h")
-    ax[0].legend(loc="upper right")
+    fig.legend(handles=ax[0].get_lines(), loc="outside lower center", ncol=min(4, data.bending_hz.size))
     ax[1].set_xlim(max(40.0, data.speed_kmh[0]), data.speed_kmh[-1])
     ax[1].set_xlabel("speed (km/h)")
-    ax[1].set_ylabel("PSD at C at $f_c$ ((m/s²)²/(rad/s))")
+    ax[1].set_ylabel("PSD at $f_c$ ((m/s²)²/(rad/s))")
     ax[1].set_title("(b) PSD at C at the bending frequency $f_c$")
     return fig
-
-
-def bending_frequency_table(data: Fig11Data, *, min_prominence: float = 0.1, n_max: int = N_MAX) -> dict[str, list]:
-    """One row per bending frequency of Fig. 11: stiffness, coupled mode, peaks, and the highest minimum of panel (b).
-
-    Parameters
-    ----------
-    data : Fig11Data
-    min_prominence : float
-        Smallest depth of a minimum of panel (b) [decades].
-    n_max : int
-        Largest ``n`` of the filtering velocities matched.
-
-    Returns
-    -------
-    dict of str to list
-        Columns ``bending_hz, ei_Nm2, ei_paper_Nm2`` (``nan`` where the paper gives none; only for the
-        paper's vehicle), ``coupled_bending_hz, peak_psd_near_fc, max_psd_at_fc, top_minimum_kmh,
-        top_depth_decades, top_equation, top_n, top_predicted_kmh, v30_n2_kmh``, and the neighbouring
-        eq. (30)/(31) velocities ``below_equation, above_equation`` of the highest minimum.
-
-    Examples
-    --------
-    >>> t = bending_frequency_table(fig11_data(PAPER_VEHICLE, bending_hz=[8.0], f_hz=[8.0],
-    ...                                        speeds_kmh=np.linspace(150.0, 250.0, 2001)))
-    >>> round(t["top_minimum_kmh"][0], 1), t["top_equation"][0]
-    (202.7, 30)
-    """
-    from railride.modal import natural_frequencies
-
-    published = {e.id: e.value for e in published_values()}
-    paper_ei = {7.0: published["ei_7hz"], 10.0: published["ei_10hz"]}
-    base_is_paper = data.vehicles[0].replace(bending_stiffness=PAPER_VEHICLE.bending_stiffness) == PAPER_VEHICLE
-    rows: dict[str, list] = {}
-
-    def add(name, value):
-        rows.setdefault(name, []).append(value)
-
-    for fb, vb, spec, at in zip(data.bending_hz, data.vehicles, data.spectrum, data.at_bending, strict=True):
-        near = (data.f_hz >= fb - 1.0) & (data.f_hz <= fb + 1.0)
-        minima = local_minima(data.speed_kmh, at, min_prominence=min_prominence)
-        fams = filtering_velocities(vb, float(fb), n_max)
-        add("bending_hz", float(fb))
-        add("ei_Nm2", vb.bending_stiffness)
-        add("ei_paper_Nm2", paper_ei.get(float(fb), np.nan) if base_is_paper else np.nan)
-        add("coupled_bending_hz", float(natural_frequencies(vb)["carbody bending"]))
-        add("peak_psd_near_fc", float(spec[0][near].max()) if near.any() else np.nan)
-        add("max_psd_at_fc", float(at.max()))
-        add("v30_n2_kmh", float(next(f.speed_kmh[2] for f in fams if f.equation == 30)))
-        if len(minima) == 0:
-            for k in ("top_minimum_kmh", "top_depth_decades", "top_predicted_kmh"):
-                add(k, np.nan)
-            for k in ("top_equation", "top_n", "below_equation", "above_equation"):
-                add(k, 0)
-            continue
-        (top,) = match_filtering_velocities([minima.x[-1]], fams)
-        add("top_minimum_kmh", top.speed_kmh)
-        add("top_depth_decades", float(minima.prominence[-1]))
-        add("top_equation", top.equation)
-        add("top_n", top.n)
-        add("top_predicted_kmh", top.predicted_kmh)
-        lines = sorted((float(x), f.equation) for f in fams if f.equation >= 30 for x in f.speed_kmh)
-        below = [eq for x, eq in lines if x < top.speed_kmh]
-        above = [eq for x, eq in lines if x > top.speed_kmh]
-        add("below_equation", below[-1] if below else 0)
-        add("above_equation", above[0] if above else 0)
-    return rows
 
 
 # --------------------------------------------------------------------------- Fig. 12
@@ -1022,7 +726,8 @@ class Fig12Data:
     paper_250 : dict or None
         The paper's values at 250 km/h (drawn as circles), only for the vehicle of Table 1.
     transfer : PointTransfer
-        The transfer on the comfort grid.
+        The transfer on the grid built for the vehicle and the speeds
+        (``comfort_grid(vehicle=vehicle, speed_kmh=speeds)``), reusable for other speeds as high or higher.
     track : str
 
     Examples
@@ -1073,21 +778,29 @@ def fig12_data(vehicle: Vehicle, *, track: str = "low", speeds_kmh: Sequence[flo
     -------
     Fig12Data
 
+    Raises
+    ------
+    TypeError
+        If ``vehicle`` is not a Vehicle.
+    ValueError
+        For a speed out of range, an unknown track, or a vehicle :func:`railride.comfort_index` refuses.
+
     Examples
     --------
     >>> d = fig12_data(PAPER_VEHICLE, speeds_kmh=[250.0])
     >>> round(float(d.n_mv[0, 0]), 3), d.paper_250["C"]
     (1.921, 1.91)
     """
+    from railride.claims import paper_value
+
     v = checked_vehicle("vehicle", vehicle)
     s = SPEEDS_FIG12_KMH if speeds_kmh is None else _speeds("speeds_kmh", speeds_kmh)
-    tr = point_transfer(v, comfort_grid())
+    tr = point_transfer(v, comfort_grid(vehicle=v, speed_kmh=s))
     ci = comfort_index(tr, s, track)
     n_mv = np.stack([np.atleast_1d(getattr(ci, p)) for p in POINTS])
     paper = None
-    if v == PAPER_VEHICLE and track == "low":
-        values = {e.id: e.value for e in published_values()}
-        paper = {p: values[f"n_mv_{p}_250"] for p in POINTS}
+    if is_paper_vehicle(v) and track == "low":
+        paper = {p: paper_value(f"n-mv-{p.lower()}-250") for p in POINTS}
     return Fig12Data(np.asarray(s, dtype=float), n_mv, paper, tr, track)
 
 
@@ -1125,107 +838,6 @@ def plot_fig12(data: Fig12Data, *, ax=None):
     ax.set_xlim(data.speed_kmh[0], data.speed_kmh[-1] + 5.0)
     ax.legend(loc="upper left")
     return fig
-
-
-def comfort_spread(data: Fig12Data, *, split_kmh: float = 80.0, from_kmh: float = 30.0) -> dict[str, float]:
-    """How far apart the indices at C, B1 and B2 are, below and above ``split_kmh`` (the reading of Fig. 12).
-
-    Parameters
-    ----------
-    data : Fig12Data
-    split_kmh : float
-        Speeds up to it count as "low".
-    from_kmh : float
-        Start of the second low-speed range for the relative spread.
-
-    Returns
-    -------
-    dict of str to float
-        ``abs_low`` (largest max − min of the three up to ``split_kmh``), ``abs_high``
-        and ``v_abs_high`` (above it, and where), ``rel_low`` and ``v_rel_low`` (largest
-        spread relative to the mean of the three up to ``split_kmh``, and where),
-        ``rel_low_from`` (the same from ``from_kmh`` on), ``n_C_at_rel``, ``n_B1_at_rel``,
-        ``n_B2_at_rel`` (the indices there), ``share_bogie_top_high`` (share of the speeds
-        above ``split_kmh`` where B1 or B2 is highest).
-
-    Raises
-    ------
-    ValueError
-        If either side of ``split_kmh``, or the range from ``from_kmh`` to it, holds no speed.
-
-    Examples
-    --------
-    >>> s = comfort_spread(fig12_data(PAPER_VEHICLE, speeds_kmh=[60.0, 250.0]))
-    >>> round(s["v_abs_high"]), s["share_bogie_top_high"]
-    (250, 1.0)
-    """
-    v, n = data.speed_kmh, data.n_mv
-    low, high = v <= split_kmh, v > split_kmh
-    low_from = low & (v >= from_kmh)
-    if not (low.any() and high.any() and low_from.any()):
-        raise ValueError(f"the speeds must lie on both sides of split_kmh = {split_kmh} and from from_kmh = {from_kmh}")
-    spread = n.max(axis=0) - n.min(axis=0)
-    rel = spread / n.mean(axis=0)
-    i_rel = int(np.argmax(np.where(low, rel, -np.inf)))
-    i_abs = int(np.argmax(np.where(high, spread, -np.inf)))
-    return {
-        "abs_low": float(spread[low].max()),
-        "abs_high": float(spread[i_abs]),
-        "v_abs_high": float(v[i_abs]),
-        "rel_low": float(rel[i_rel]),
-        "v_rel_low": float(v[i_rel]),
-        "rel_low_from": float(rel[low_from].max()),
-        **{f"n_{p}_at_rel": float(n[k, i_rel]) for k, p in enumerate(POINTS)},
-        "share_bogie_top_high": float(np.mean(np.argmax(n[:, high], axis=0) > 0)),
-    }
-
-
-def comfort_minima(
-    speed_kmh: Sequence[float],
-    n_mv: NDArray[np.float64],
-    families: Sequence[FilterFamily],
-    *,
-    min_prominence: float = 0.001,
-) -> dict[str, list]:
-    """Local minima of N_MVZ against speed at C, B1, B2 and the nearest filtering velocity among ``families``.
-
-    Parameters
-    ----------
-    speed_kmh : sequence of float, shape (n_v,)
-    n_mv : ndarray, shape (3, n_v)
-        N_MVZ at C, B1, B2 (e.g. ``Fig12Data.n_mv``).
-    families : sequence of FilterFamily
-        Predicted velocities, e.g. at the bounce, pitch and bending frequencies.
-    min_prominence : float
-        Smallest depth of a minimum, in units of N_MVZ.
-
-    Returns
-    -------
-    dict of str to list
-        Columns ``point, minimum_kmh, depth, equation, n, f_hz, predicted_kmh, distance_kmh``.
-
-    Examples
-    --------
-    >>> v = np.linspace(20.0, 80.0, 61)
-    >>> curve = 1.0 + 0.01 * np.cos(2 * np.pi * v / 30.0)  # minima at 45 and 75 km/h
-    >>> rows = comfort_minima(v, np.stack([curve] * 3), filtering_velocities(PAPER_VEHICLE, 8.0))
-    >>> len(rows["point"]), sorted({round(x, 1) for x in rows["minimum_kmh"]})
-    (6, [45.0, 75.0])
-    """
-    names = ("point", "minimum_kmh", "depth", "equation", "n", "f_hz", "predicted_kmh", "distance_kmh")
-    cols: dict[str, list] = {k: [] for k in names}
-    for k, point in enumerate(POINTS):
-        minima = local_minima(speed_kmh, n_mv[k], min_prominence=min_prominence, log=False)
-        if len(minima) == 0:
-            continue
-        for m, depth in zip(match_filtering_velocities(minima.x, families), minima.prominence, strict=True):
-            for name, val in zip(
-                names,
-                (point, m.speed_kmh, float(depth), m.equation, m.n, m.f_hz, m.predicted_kmh, m.distance_kmh),
-                strict=True,
-            ):
-                cols[name].append(val)
-    return cols
 
 
 # --------------------------------------------------------------------------- Fig. 13
@@ -1354,7 +966,7 @@ def fig13_data(
     speeds_kmh: Sequence[float] | None = None,
     cut_speeds_kmh: Sequence[float] = (100.0, 150.0, 200.0, 250.0),
 ) -> Fig13Data:
-    """N_MVZ against speed for each bending frequency (one transfer each, reused for every speed) (Fig. 13).
+    """N_MVZ against speed for each bending frequency (Fig. 13), each vehicle solved on a grid built for it.
 
     Parameters
     ----------
@@ -1372,6 +984,14 @@ def fig13_data(
     -------
     Fig13Data
 
+    Raises
+    ------
+    TypeError
+        If ``vehicle`` is not a Vehicle.
+    ValueError
+        For bending frequencies that are not strictly increasing and in range, a speed out of range, an unknown
+        track, or a stiffened vehicle :func:`railride.comfort_index` refuses.
+
     Examples
     --------
     >>> d = fig13_data(PAPER_VEHICLE, bending_hz=[7.0, 10.0], speeds_kmh=[250.0], cut_speeds_kmh=[250.0])
@@ -1379,12 +999,11 @@ def fig13_data(
     [2.187, 0.994]
     """
     v = checked_vehicle("vehicle", vehicle)
-    fb = _bending("bending_hz", bending_hz)
+    fb = _checks.frequency_grid("bending_hz", bending_hz)
     s = SPEEDS_FIG12_KMH if speeds_kmh is None else _speeds("speeds_kmh", speeds_kmh)
-    grid = comfort_grid()
     n_mv = np.empty((fb.size, 3, s.size))
     for i, x in enumerate(fb):
-        c = comfort_index(point_transfer(v.with_bending_frequency(float(x)), grid), s, track)
+        c = comfort_index(v.with_bending_frequency(float(x)), s, track)  # on the grid built for this vehicle
         n_mv[i] = [np.atleast_1d(getattr(c, p)) for p in POINTS]
     lines = {eq: np.array([filtering_family(v, float(x), eq, 8).speed_kmh for x in fb]) for eq in (30, 31)}
     cuts = tuple(float(x) for x in _speeds("cut_speeds_kmh", cut_speeds_kmh))
@@ -1413,11 +1032,11 @@ def plot_fig13(data: Fig13Data, *, ax=None):
     >>> fig = plot_fig13(d)
     >>> [len(ax.get_lines()) for ax in fig.axes]  # one line per cut speed in each panel
     [2, 2, 2]
-    >>> [t.get_text() for t in fig.axes[0].get_legend().get_texts()]
+    >>> [t.get_text() for t in fig.legends[0].get_texts()]
     ['150 km/h', '250 km/h']
     >>> plt.close(fig)
     """
-    fig, ax = paper_figure(13, 3, 1, height_in=6.4, ax=ax, sharex=True, sharey=True)
+    fig, ax = paper_figure(13, 3, 1, height_in=6.8, ax=ax, sharex=True, sharey=True)
     shades = plt.cm.viridis(np.linspace(0.0, 0.85, len(data.cut_speeds_kmh)))
     for j, speed in enumerate(data.cut_speeds_kmh):
         cut = data.cut(speed)
@@ -1427,7 +1046,7 @@ def plot_fig13(data: Fig13Data, *, ax=None):
         ax[k].set_title(f"({'abc'[k]}) point {point}")
         ax[k].set_ylabel("$N_{MVZ}$ (–)")
     ax[-1].set_xlabel("bending frequency (Hz)")
-    ax[0].legend(loc="upper right", ncol=2)
+    fig.legend(handles=ax[0].get_lines(), loc="outside lower center", ncol=len(data.cut_speeds_kmh))
     return fig
 
 
@@ -1457,14 +1076,15 @@ def plot_nmv_minima(data: Fig13Data, *, ax=None):
     >>> ax = fig.axes[0]
     >>> len(ax.collections), ax.get_xlabel()  # one scatter per bending frequency and point
     (6, 'speed (km/h)')
-    >>> [t.get_text() for t in ax.get_legend().get_texts()]
+    >>> [t.get_text() for t in fig.legends[0].get_texts()]  # below the axes, clear of the lines
     ['eq. (30)', 'eq. (31)', 'minimum at C', 'minimum at B1', 'minimum at B2']
     >>> plt.close(fig)
     """
-    fig, ax = paper_figure("nmv-minima", height_in=3.9, ax=ax)
-    for equation, ls in ((30, "--"), (31, ":")):
+    fig, ax = paper_figure("nmv-minima", height_in=4.4, ax=ax)
+    for equation in (30, 31):
+        color, ls = EQUATION_STYLE[equation]
         for n, line in enumerate(data.lines_kmh[equation].T):
-            ax.plot(line, data.bending_hz, ls, color="0.55", lw=0.9, label=f"eq. ({equation})" if n == 0 else None)
+            ax.plot(line, data.bending_hz, ls=ls, color=color, lw=0.9, label=f"eq. ({equation})" if n == 0 else None)
     for k, point in enumerate(POINTS):
         for i, (fb, m) in enumerate(zip(data.bending_hz, data.minima(point), strict=True)):
             ax.scatter(
@@ -1479,104 +1099,9 @@ def plot_nmv_minima(data: Fig13Data, *, ax=None):
     ax.set_ylim(data.bending_hz[0] - 0.1, data.bending_hz[-1] + 0.1)
     ax.set_xlabel("speed (km/h)")
     ax.set_ylabel("bending frequency (Hz)")
-    ax.legend(loc="lower right", fontsize=9)
+    handles, labels = ax.get_legend_handles_labels()
+    fig.legend(handles, labels, loc="outside lower center", ncol=3)
     return fig
-
-
-def minima_chains(
-    data: Fig13Data, *, rel_tol: float = 0.03, min_span_hz: float = 0.999
-) -> dict[str, list[MinimaChain]]:
-    """The minima of N_MVZ followed across the bending frequencies (:func:`railride.analysis.track_minima`).
-
-    Parameters
-    ----------
-    data : Fig13Data
-    rel_tol : float
-        Largest relative step of a minimum from one bending frequency to the next.
-    min_span_hz : float
-        Keep only chains followed over at least this range of bending frequency [Hz].
-
-    Returns
-    -------
-    dict
-        Point -> its chains.
-
-    Examples
-    --------
-    >>> d = fig13_data(PAPER_VEHICLE, bending_hz=[7.9, 8.0, 8.1], speeds_kmh=np.arange(115.0, 160.0))
-    >>> [(len(c), round(c.rate, 2)) for c in minima_chains(d, min_span_hz=0.15)["C"]]
-    [(3, 0.93)]
-    """
-    out = {}
-    for point in POINTS:
-        chains = track_minima(data.bending_hz, [m.x for m in data.minima(point)], rel_tol=rel_tol)
-        out[point] = [c for c in chains if c.span >= min_span_hz]
-    return out
-
-
-def minima_chain_columns(chains: Mapping[str, Sequence[MinimaChain]], rigid: Sequence[FilterFamily]) -> dict:
-    """Each chain of :func:`minima_chains` as a table row, with the nearest rigid-body filtering velocity.
-
-    Parameters
-    ----------
-    chains : mapping
-        Point -> chains.
-    rigid : sequence of FilterFamily
-        Filtering velocities at the bounce and pitch frequencies, matched to each chain's mean speed.
-
-    Returns
-    -------
-    dict of str to list
-        Columns ``point, fc_first_hz, fc_last_hz, speed_first_kmh, speed_last_kmh, speed_mean_kmh, rate,
-        equation, n, f_hz, predicted_kmh, distance_kmh``.
-
-    Examples
-    --------
-    >>> from railride.analysis import MinimaChain
-    >>> c = MinimaChain(np.array([7.0, 8.0]), np.array([21.6, 21.6]))
-    >>> cols = minima_chain_columns({"B2": [c]}, filtering_velocities(PAPER_VEHICLE, 1.17))
-    >>> cols["rate"], cols["equation"], cols["n"]
-    ([0.0], [28], [0])
-    """
-    names = (
-        "point",
-        "fc_first_hz",
-        "fc_last_hz",
-        "speed_first_kmh",
-        "speed_last_kmh",
-        "speed_mean_kmh",
-        "rate",
-        "equation",
-        "n",
-        "f_hz",
-        "predicted_kmh",
-        "distance_kmh",
-    )
-    cols: dict[str, list] = {k: [] for k in names}
-    for point, point_chains in chains.items():
-        for ch in point_chains:
-            mean = float(ch.x.mean())
-            (m,) = match_filtering_velocities([mean], rigid)
-            for name, val in zip(
-                names,
-                (
-                    point,
-                    float(ch.parameter[0]),
-                    float(ch.parameter[-1]),
-                    float(ch.x[0]),
-                    float(ch.x[-1]),
-                    mean,
-                    round(ch.rate, 2),
-                    m.equation,
-                    m.n,
-                    m.f_hz,
-                    m.predicted_kmh,
-                    m.distance_kmh,
-                ),
-                strict=True,
-            ):
-                cols[name].append(val)
-    return cols
 
 
 FIGURES: dict[str, PaperFigure] = {
