@@ -42,7 +42,7 @@ CHROMIUM_FLAGS = [
     "--proxy-server=127.0.0.1:9",
     "--remote-debugging-port=0",
 ]
-LAPTOP = (1366, 900)
+LAPTOP = (1280, 800)  # the laptop width of issue 14
 PHONE = (390, 844)
 TIMEOUT = 30.0  # s, for one page to load and typeset; a guard against a hang, not a performance claim
 CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")

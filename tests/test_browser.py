@@ -14,25 +14,14 @@ each check against small broken pages, so a check that cannot fail is caught too
 
 from __future__ import annotations
 
-import base64
-import contextlib
-import functools
-import http.server
 import importlib.util
-import json
 import os
 import re
-import shutil
-import signal
-import subprocess
-import tempfile
-import threading
-import time
 from pathlib import Path
-from urllib.parse import urlsplit
 
+import cdp
 import pytest
-import websocket
+from cdp import LAPTOP, PHONE, serve
 
 ROOT = Path(__file__).resolve().parents[1]
 HTML = ROOT / "_build" / "html"
@@ -41,26 +30,9 @@ SHOTS = ROOT / "_build" / "screenshots"
 PAGES = sorted(p.relative_to(HTML).as_posix() for p in HTML.rglob("*.html") if "_static" not in p.parts)
 PAGES = PAGES if HTML.is_dir() else []
 NOT_BUILT = "the book is not built: run `make book` (tests/test_browser.py only reads _build/html)"
-CHROMIUM_FLAGS = [
-    "--headless",
-    "--no-sandbox",
-    "--disable-gpu",
-    "--disable-quic",
-    "--no-first-run",
-    "--disable-background-networking",
-    "--disable-component-update",
-    "--disable-sync",
-    "--disable-extensions",
-    # Whatever the page asks for, nothing leaves the machine: other hosts go to a closed local port.
-    "--proxy-server=127.0.0.1:9",
-    "--remote-debugging-port=0",
-]
-LAPTOP = (1366, 900)
-PHONE = (390, 844)
-TIMEOUT = 30.0  # s, for one page to load and typeset; a guard against a hang, not a performance claim
-CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
-NO_CHROMIUM = "Chromium not found (Debian: apt-get install chromium): the browser checks of the book are skipped"
-IN_CI = os.environ.get("CI") == "true"
+CHROMIUM = cdp.CHROMIUM
+NO_CHROMIUM = cdp.NO_CHROMIUM + ": the browser checks of the book are skipped"
+IN_CI = cdp.IN_CI
 if not IN_CI and (not CHROMIUM or not PAGES):  # one line for the whole file; in CI each test fails instead
     pytest.skip(NO_CHROMIUM if not CHROMIUM else NOT_BUILT, allow_module_level=True)
 
@@ -131,175 +103,72 @@ CHECKS = (
 )
 
 
-# --- serving and driving the browser -------------------------------------------------------------------------------
+# Run in the page at one viewport width: the box of every display formula, table and image against the article
+# column. WIDE: the width at which everything must fit the column (a laptop); below it (a phone) what is wider must
+# scroll in a box of its own, from its start.
+LAYOUT_JS = r"""
+(async (mustFit) => {
+  if (window.MathJax && MathJax.startup && MathJax.startup.promise) { await MathJax.startup.promise; }
+  await document.fonts.ready;
+  await Promise.all([...document.images].map(i => i.decode().catch(() => null)));
+  const article = document.querySelector("article.bd-article") || document.body;
+  const col = article.getBoundingClientRect();
+  const short = s => s.replace(/\s+/g, " ").trim().slice(0, 60);
+  const name = e => e.tagName === "MJX-MATH" ? `formula "${short(e.closest("mjx-container").textContent)}"`
+    : e.tagName === "IMG" ? `image ${(e.getAttribute("src") || "").split("/").pop()}`
+    : `table "${short(e.textContent)}"`;
+  const items = [...article.querySelectorAll('mjx-container[display="true"] > mjx-math, table, img')];
+  const clipper = e => {  // the nearest box between e and the article that does not let e overflow visibly
+    for (let a = e.parentElement; a && a !== article && a !== document.body; a = a.parentElement) {
+      if (getComputedStyle(a).overflowX !== "visible") return a;
+    }
+    return null;
+  };
+  for (const e of items) { const c = clipper(e); if (c) c.scrollLeft = 0; }
+  const px = v => Math.round(v);
+  const wider = [], cut = [], over = [];
+  for (const e of items) {
+    const r = e.getBoundingClientRect();
+    if (r.width === 0 && r.height === 0) continue;  // not rendered (a folded output)
+    const outside = r.left < col.left - 1 || r.right > col.right + 1;
+    const span = `${px(r.left)}-${px(r.right)} px, column ${px(col.left)}-${px(col.right)}`;
+    if (mustFit && outside) wider.push(`${name(e)}: ${span}`);
+    const c = clipper(e);
+    const box = c ? c.getBoundingClientRect() : col;
+    const scrolls = c && ["auto", "scroll"].includes(getComputedStyle(c).overflowX);
+    if (r.left < box.left - 1) {
+      cut.push(`${name(e)}: starts ${px(box.left - r.left)} px left of its box, out of reach`);
+    } else if (!scrolls && r.right > box.right + 1) {
+      cut.push(`${name(e)}: ends ${px(r.right - box.right)} px past its box, which does not scroll`);
+    } else if (scrolls && (box.left < col.left - 1 || box.right > col.right + 1)) {
+      cut.push(`${name(e)}: its scroll box leaves the column`);
+    }
+  }
+  const overlap = (a, b) => Math.min(a.right, b.right) - Math.max(a.left, b.left) > 1
+    && Math.min(a.bottom, b.bottom) - Math.max(a.top, b.top) > 1;
+  for (const m of article.querySelectorAll('mjx-container[display="true"]')) {
+    const body = m.querySelector("mjx-mtable > mjx-table") || m.querySelector("mjx-math");
+    const numbers = [...m.querySelectorAll("mjx-labels"), ...(m.parentElement.querySelectorAll(":scope > .eqno"))];
+    for (const n of numbers) {
+      if (overlap(n.getBoundingClientRect(), body.getBoundingClientRect())) {
+        over.push(`"${short(n.textContent)}" over ${name(m.querySelector("mjx-math"))}`);
+      }
+    }
+  }
+  return {wider_than_column: wider, cut_off: cut, number_over_formula: over};
+})
+"""
+LAYOUT_CHECKS = ("wider_than_column", "cut_off", "number_over_formula")
+WIDTHS = {"laptop": LAPTOP, "phone": PHONE}
 
 
-class _QuietHandler(http.server.SimpleHTTPRequestHandler):
-    def log_message(self, *args):
-        pass
+def layout(tab: cdp.Page, url: str, size) -> dict[str, list[str]]:
+    """Open ``url`` at the viewport ``size`` and return, per check of LAYOUT_CHECKS, what does not fit."""
+    tab.open(url, size)
+    return tab.evaluate(f"({LAYOUT_JS})({'true' if size == LAPTOP else 'false'})")
 
 
-@contextlib.contextmanager
-def serve(directory: Path):
-    """Serve ``directory`` on 127.0.0.1 at a free port in a thread; yield the base URL."""
-    handler = functools.partial(_QuietHandler, directory=str(directory))
-    server = http.server.ThreadingHTTPServer(("127.0.0.1", 0), handler)
-    thread = threading.Thread(target=server.serve_forever, daemon=True)
-    thread.start()
-    try:
-        yield f"http://127.0.0.1:{server.server_address[1]}/"
-    finally:
-        server.shutdown()
-        server.server_close()
-        thread.join()
-
-
-class Page:
-    """One browser tab, driven over the DevTools protocol; records what the page requests and reports."""
-
-    def __init__(self, ws, session_id: str, allowed_origin: str):
-        self.ws, self.session, self.origin = ws, session_id, allowed_origin
-        self.next_id = 1000
-        self.reset()
-        for domain in ("Page", "Network", "Runtime", "Log"):
-            self.send(f"{domain}.enable")
-        self.send("Fetch.enable", patterns=[{"urlPattern": "*"}])
-
-    def reset(self):
-        self.inflight: dict[str, str] = {}
-        self.ignored: set[str] = set()
-        self.failed: list[str] = []
-        self.external: list[str] = []
-        self.errors: list[str] = []
-        self.loaded = False
-
-    def _post(self, method, params):
-        self.next_id += 1
-        self.ws.send(json.dumps({"id": self.next_id, "method": method, "params": params, "sessionId": self.session}))
-        return self.next_id
-
-    def send(self, method, **params):
-        """Send one command and wait for its result (events meanwhile are recorded)."""
-        wanted = self._post(method, params)
-        deadline = time.monotonic() + TIMEOUT
-        while time.monotonic() < deadline:
-            msg = self._receive(deadline - time.monotonic())
-            if msg and msg.get("id") == wanted and msg.get("sessionId") == self.session:
-                if "error" in msg:
-                    raise RuntimeError(f"{method}: {msg['error']}")
-                return msg.get("result", {})
-        raise TimeoutError(f"{method}: no answer within {TIMEOUT} s")
-
-    def _receive(self, timeout):
-        self.ws.settimeout(max(timeout, 0.01))
-        try:
-            msg = json.loads(self.ws.recv())
-        except websocket.WebSocketTimeoutException:
-            return None
-        if "method" in msg and msg.get("sessionId") == self.session:
-            self._event(msg["method"], msg["params"])
-        return msg
-
-    def _is_local(self, url):
-        parts = urlsplit(url)
-        return parts.scheme not in ("http", "https", "ws", "wss") or url.startswith(self.origin)
-
-    def _event(self, method, p):
-        if method == "Fetch.requestPaused":  # every request stops here first: only the served book may load
-            url = p["request"]["url"]
-            if self._is_local(url):
-                self._post("Fetch.continueRequest", {"requestId": p["requestId"]})
-            else:
-                self.external.append(url)
-                self._post("Fetch.failRequest", {"requestId": p["requestId"], "errorReason": "BlockedByClient"})
-        elif method == "Network.requestWillBeSent":
-            if urlsplit(p["request"]["url"]).path == "/favicon.ico":  # Chromium's own guess where a page names no
-                self.ignored.add(p["requestId"])  # icon (the root's redirect page): not asked for by the book
-            else:
-                self.inflight[p["requestId"]] = p["request"]["url"]
-        elif method == "Network.responseReceived":
-            if p["response"]["status"] >= 400 and p["requestId"] not in self.ignored:
-                self.failed.append(f"{p['response']['status']} {p['response']['url']}")
-        elif method in ("Network.loadingFinished", "Network.loadingFailed"):
-            url = self.inflight.pop(p["requestId"], "?")
-            if method == "Network.loadingFailed" and url not in self.external and p["requestId"] not in self.ignored:
-                # (blocked requests are reported as external)
-                self.failed.append(f"{p.get('errorText')} {url}")
-        elif method == "Runtime.exceptionThrown":
-            d = p["exceptionDetails"]
-            self.errors.append(d.get("exception", {}).get("description") or d.get("text", "exception"))
-        elif method == "Runtime.consoleAPICalled" and p["type"] in ("error", "assert"):
-            self.errors.append("console: " + " ".join(str(a.get("value", a.get("description"))) for a in p["args"]))
-        elif method == "Log.entryAdded" and p["entry"]["level"] == "error" and p["entry"]["source"] != "network":
-            # (network errors are the failed and blocked requests above)
-            self.errors.append(f"{p['entry']['source']}: {p['entry']['text']} {p['entry'].get('url', '')}".strip())
-        elif method == "Page.loadEventFired":
-            self.loaded = True
-
-    def wait(self, condition, what):
-        deadline = time.monotonic() + TIMEOUT
-        while not condition():
-            if time.monotonic() > deadline:
-                raise TimeoutError(f"{what} within {TIMEOUT} s")
-            self._receive(deadline - time.monotonic())
-
-    def settle(self, quiet=0.3):
-        """Wait until no request has been in flight for ``quiet`` seconds."""
-        deadline = time.monotonic() + TIMEOUT
-        calm_since = time.monotonic()
-        while time.monotonic() < deadline:
-            if self.inflight:
-                calm_since = time.monotonic()
-            elif time.monotonic() - calm_since > quiet:
-                return
-            self._receive(0.05)
-        raise TimeoutError(f"requests still open after {TIMEOUT} s: {sorted(self.inflight.values())}")
-
-    def evaluate(self, expression):
-        result = self.send("Runtime.evaluate", expression=expression, awaitPromise=True, returnByValue=True)
-        if "exceptionDetails" in result:
-            raise RuntimeError(f"inspection script failed: {result['exceptionDetails']}")
-        return result["result"].get("value")
-
-    def viewport(self, width, height):
-        self.send(
-            "Emulation.setDeviceMetricsOverride", width=width, height=height, deviceScaleFactor=1, mobile=width < 500
-        )
-
-    def open(self, url, size=LAPTOP, dark=False):
-        self.viewport(*size)
-        scheme = [{"name": "prefers-color-scheme", "value": "dark" if dark else "light"}]
-        self.send("Emulation.setEmulatedMedia", features=scheme)
-        self.reset()
-        self.send("Page.navigate", url=url)
-        self.wait(lambda: self.loaded, f"{url} did not load")
-        self.settle()
-
-    def inspect(self, url) -> dict[str, list[str]]:
-        """Open ``url`` and return, for each check of CHECKS, what is wrong (empty lists: nothing)."""
-        self.open(url)
-        found = self.evaluate(INSPECT_JS)
-        self.settle()  # fonts or images the inspection waited for
-        found.update(failed_requests=self.failed, external_requests=self.external, javascript_errors=self.errors)
-        return {check: found[check] for check in CHECKS}
-
-    def screenshot(self, path: Path, url, size, dark=False):
-        """Write a full-page PNG of ``url`` at the viewport ``size`` (CSS px), light or dark theme."""
-        self.open(url, size, dark)
-        theme = "dark" if dark else "light"
-        self.evaluate(
-            f"(async () => {{ document.documentElement.dataset.theme = '{theme}';"
-            " if (window.MathJax && MathJax.startup) await MathJax.startup.promise;"
-            " await document.fonts.ready; })()"
-        )
-        self.settle()
-        # Full page: a viewport as tall as the page (capturing beyond a small viewport shifts this theme's layout).
-        page_height = self.evaluate("document.documentElement.scrollHeight")
-        self.viewport(size[0], page_height)
-        self.settle()
-        shot = self.send("Page.captureScreenshot", format="png")
-        path.parent.mkdir(parents=True, exist_ok=True)
-        path.write_bytes(base64.b64decode(shot["data"]))
+# --- the browser (tests/cdp.py) ----------------------------------------------------------------------------------
 
 
 def chromium_executable() -> str:
@@ -308,57 +177,40 @@ def chromium_executable() -> str:
     return CHROMIUM
 
 
+def inspect(tab: cdp.Page, url: str) -> dict[str, list[str]]:
+    """Open ``url`` and return, for each check of CHECKS, what is wrong (empty lists: nothing)."""
+    tab.open(url)
+    found = tab.evaluate(INSPECT_JS)
+    tab.settle()  # fonts or images the inspection waited for
+    found.update(failed_requests=tab.failed, external_requests=tab.external, javascript_errors=tab.errors)
+    return {check: found[check] for check in CHECKS}
+
+
+def screenshot(tab: cdp.Page, path: Path, url: str, size, dark=False):
+    """Write a full-page PNG of ``url`` at the viewport ``size`` (CSS px), light or dark theme."""
+    tab.open(url, size, dark)
+    theme = "dark" if dark else "light"
+    tab.evaluate(
+        f"(async () => {{ document.documentElement.dataset.theme = '{theme}';"
+        " if (window.MathJax && MathJax.startup) await MathJax.startup.promise;"
+        " await document.fonts.ready; })()"
+    )
+    tab.settle()
+    # Full page: a viewport as tall as the page (capturing beyond a small viewport shifts this theme's layout).
+    page_height = tab.evaluate("document.documentElement.scrollHeight")
+    tab.viewport(size[0], page_height)
+    tab.settle()
+    tab.capture(path)
+
+
 @pytest.fixture(scope="module")
 def browser():
     """A headless Chromium with a fresh profile; yields the DevTools websocket of the whole browser."""
-    executable = chromium_executable()
-    # (Chromium's helper processes may still write to the profile for a moment after it exits)
-    with tempfile.TemporaryDirectory(prefix="railride-chromium-", ignore_cleanup_errors=True) as profile:
-        proc = subprocess.Popen(
-            [executable, *CHROMIUM_FLAGS, f"--user-data-dir={profile}", "about:blank"],
-            stdout=subprocess.DEVNULL,
-            stderr=subprocess.DEVNULL,
-            start_new_session=True,  # its own process group: ended with all its helper processes below
-        )
-        try:
-            active = Path(profile) / "DevToolsActivePort"
-            deadline = time.monotonic() + TIMEOUT
-            while not (active.exists() and len(active.read_text().split()) == 2):
-                if proc.poll() is not None or time.monotonic() > deadline:
-                    pytest.fail(f"{executable} did not start its DevTools endpoint (exit code {proc.poll()})")
-                time.sleep(0.05)
-            port, path = active.read_text().split()
-            ws = websocket.create_connection(f"ws://127.0.0.1:{port}{path}", timeout=TIMEOUT, suppress_origin=True)
+    try:
+        with cdp.chromium(chromium_executable()) as ws:
             yield ws
-            ws.close()
-        finally:
-            proc.terminate()  # Chromium ends its helper processes itself
-            try:
-                proc.wait(timeout=10)
-            except subprocess.TimeoutExpired:
-                proc.kill()
-                proc.wait()
-            with contextlib.suppress(ProcessLookupError):  # any helper that outlived it
-                os.killpg(proc.pid, signal.SIGKILL)
-
-
-def _new_page(ws, origin) -> Page:
-    ws.send(json.dumps({"id": 1, "method": "Target.createTarget", "params": {"url": "about:blank"}}))
-    target = _reply(ws, 1)["targetId"]
-    ws.send(json.dumps({"id": 2, "method": "Target.attachToTarget", "params": {"targetId": target, "flatten": True}}))
-    return Page(ws, _reply(ws, 2)["sessionId"], origin)
-
-
-def _reply(ws, wanted):
-    # the socket is shared with every Page, whose _receive leaves its last, short timeout on it (0.05 s while
-    # settling): without resetting it, a target that takes longer than that to create timed the whole module out
-    ws.settimeout(TIMEOUT)
-    deadline = time.monotonic() + TIMEOUT
-    while time.monotonic() < deadline:
-        msg = json.loads(ws.recv())
-        if msg.get("id") == wanted:
-            return msg["result"]
-    raise TimeoutError(f"no answer to browser command {wanted} within {TIMEOUT} s")
+    except RuntimeError as err:  # (did not start)
+        pytest.fail(str(err))
 
 
 @pytest.fixture(scope="module")
@@ -371,7 +223,7 @@ def book():
 
 @pytest.fixture(scope="module")
 def book_page(browser, book):
-    return _new_page(browser, book), book
+    return cdp.new_page(browser, book), book
 
 
 # --- the checks can fail: small broken pages -----------------------------------------------------------------------
@@ -411,29 +263,63 @@ EXPECTED = {  # the checks each broken page must trip, and no other
 }
 
 
+FORMULA = "\\[ V = " + " + ".join(f"\\frac{{4 a_c f_{{{i}}}}}{{2n + {i}}}" for i in range(1, 16)) + " \\]"
+NARROW = '<article class="bd-article" style="width: 20em">'
+LAYOUT_SPECIMENS = {  # pages of a 20em column (narrower than a phone's): one too-wide item each
+    "layout_good.html": NARROW + f'<div class="math" style="overflow-x: auto">\\[ V = 4 a_c f \\]</div>'
+    f'<table><tr><td>C</td><td>1.92</td></tr></table><img src="{PIXEL}" style="width: 10em"></article>',
+    "layout_formula_scrolls.html": NARROW + f'<div class="math" style="overflow-x: auto">{FORMULA}</div></article>',
+    "layout_formula_cut.html": NARROW + '<div class="math" style="display: flex; flex-direction: row-reverse;'
+    f' overflow: hidden">{FORMULA}</div></article>',
+    "layout_table.html": NARROW + '<table><tr><td style="white-space: nowrap">a row label far too long for the'
+    " column</td><td>1.921</td><td>verdict</td></tr></table></article>",
+    "layout_image.html": NARROW + f'<img src="{PIXEL}" style="width: 40em; height: 2em"></article>',
+    "layout_number.html": NARROW + '<div class="math" style="position: relative">\\[ V = 4 a_c f \\]'
+    '<span class="eqno" style="position: absolute; left: 0; top: 0.5em; width: 100%">(30)</span></div></article>',
+}
+LAYOUT_EXPECTED = {  # per specimen: what trips at laptop width (everything must fit) and at phone width (may scroll)
+    "layout_good.html": (set(), set()),
+    "layout_formula_scrolls.html": ({"wider_than_column"}, set()),
+    "layout_formula_cut.html": ({"wider_than_column", "cut_off"}, {"cut_off"}),
+    "layout_table.html": ({"wider_than_column", "cut_off"}, {"cut_off"}),
+    "layout_image.html": ({"wider_than_column", "cut_off"}, {"cut_off"}),
+    "layout_number.html": ({"number_over_formula"}, {"number_over_formula"}),
+}
+
+
 @pytest.fixture(scope="module")
 def specimens(browser, tmp_path_factory):
     site = tmp_path_factory.mktemp("specimens")
     (site / "mathjax").symlink_to(MATHJAX, target_is_directory=True)
-    for name, body in SPECIMENS.items():
+    for name, body in (SPECIMENS | LAYOUT_SPECIMENS).items():
         script = '<script defer src="mathjax/tex-chtml.js"></script>' if name != "raw_math.html" else ""
         site.joinpath(name).write_text(f"<!DOCTYPE html><html><head>{script}</head><body>{body}</body></html>")
     with serve(site) as url:
-        yield _new_page(browser, url), url
+        yield cdp.new_page(browser, url), url
 
 
 @pytest.mark.parametrize("name", sorted(SPECIMENS))
 def test_each_check_trips_on_its_broken_page_and_passes_a_good_one(specimens, name):
     page, url = specimens
-    found = page.inspect(url + name)
+    found = inspect(page, url + name)
     tripped = {check for check, problems in found.items() if problems}
     assert tripped == EXPECTED[name], f"{name}: tripped {sorted(tripped)}, expected {sorted(EXPECTED[name])}: {found}"
 
 
+@pytest.mark.parametrize("name", sorted(LAYOUT_SPECIMENS))
+@pytest.mark.parametrize("width", sorted(WIDTHS))
+def test_each_layout_check_trips_on_its_too_wide_specimen(specimens, name, width):
+    page, url = specimens
+    found = layout(page, url + name, WIDTHS[width])
+    tripped = {check for check, problems in found.items() if problems}
+    expected = LAYOUT_EXPECTED[name][0 if width == "laptop" else 1]
+    assert tripped == expected, f"{name}, {width}: tripped {sorted(tripped)}, expected {sorted(expected)}: {found}"
+
+
 def test_a_typeset_formula_is_not_reported_and_a_raw_one_is(specimens):
     page, url = specimens
-    assert page.inspect(url + "good.html")["raw_math"] == []
-    assert any("z_c" in r for r in page.inspect(url + "raw_math.html")["raw_math"])
+    assert inspect(page, url + "good.html")["raw_math"] == []
+    assert any("z_c" in r for r in inspect(page, url + "raw_math.html")["raw_math"])
 
 
 # --- the book -------------------------------------------------------------------------------------------------------
@@ -464,9 +350,22 @@ def test_no_page_or_stylesheet_names_a_script_font_or_stylesheet_on_another_host
 @pytest.mark.parametrize("page", PAGES or [NOT_BUILT])
 def test_page_loads_offline_with_typeset_math_decoded_images_and_single_numbered_captions(book_page, page):
     tab, url = book_page
-    found = tab.inspect(url + page)
+    found = inspect(tab, url + page)
     problems = {check: items for check, items in found.items() if items}
     assert not problems, f"{page}:\n" + "\n".join(f"  {c}: {items[:5]}" for c, items in problems.items())
+
+
+@pytest.mark.parametrize("width", sorted(WIDTHS))
+@pytest.mark.parametrize("page", PAGES or [NOT_BUILT])
+def test_every_formula_table_and_image_fits_the_column_or_scrolls_in_its_own_box(book_page, page, width):
+    """At a laptop's 1280 px every display formula, table and image lies inside the article column; at a phone's
+    390 px what is wider scrolls in its own box, its start in view; no equation number lies over its formula."""
+    tab, url = book_page
+    found = layout(tab, url + page, WIDTHS[width])
+    problems = {check: items for check, items in found.items() if items}
+    assert not problems, f"{page} at {WIDTHS[width][0]} px:\n" + "\n".join(
+        f"  {c}: {len(items)}: {items[:12]}" for c, items in problems.items()
+    )
 
 
 def test_pages_with_math_in_their_source_show_mathjax_output(book_page):
@@ -483,7 +382,7 @@ def test_pages_with_math_in_their_source_show_mathjax_output(book_page):
         assert n > 0, f"{page} has math in its HTML but MathJax typeset none of it"
 
 
-@pytest.mark.parametrize("chapter", ["intro", "results"])
+@pytest.mark.parametrize("chapter", ["intro", "model", "comfort", "filtering", "results", "trust"])
 def test_screenshots_of_a_chapter_at_laptop_and_phone_width(book_page, chapter):
     tab, url = book_page
     page = f"book/{chapter}.html"
@@ -491,7 +390,7 @@ def test_screenshots_of_a_chapter_at_laptop_and_phone_width(book_page, chapter):
         pytest.fail(f"{page} is not in the built book")
     for label, size, dark in [("laptop", LAPTOP, False), ("phone", PHONE, False), ("laptop-dark", LAPTOP, True)]:
         path = SHOTS / f"{chapter}-{label}.png"
-        tab.screenshot(path, url + page, size, dark)
+        screenshot(tab, path, url + page, size, dark)
         png = path.read_bytes()
         width = int.from_bytes(png[16:20], "big")
         assert png[:8] == b"\x89PNG\r\n\x1a\n" and width == size[0], f"{path} is not a {size[0]} px wide PNG"
