@@ -1,6 +1,7 @@
 # railride: every task sets up its own pinned environment in .venv first.
-#   make book   build the HTML book into _build/html (open _build/html/index.html)
-#   make test   lint, library tests, notebook checks (nbval), the strict book build and its check in a browser
+#   make book   re-execute every chapter (make notebooks), then build the HTML book into _build/html
+#   make test   lint, library tests, notebook checks (nbval) and doctests under a second OpenBLAS kernel, the strict
+#               book build from the notebooks nbval has just checked, and that book in a browser
 #   make lab    open the chapters (book/) in JupyterLab, from the pinned environment
 #   make notebooks   re-execute the notebooks in place after changing the library
 #   make bench  speed benchmarks: the comfort-index sweep and the EN 12299 time-domain method
@@ -9,6 +10,8 @@ PYTHON ?= python3
 VENV   ?= .venv
 BIN     = $(VENV)/bin
 STAMP   = $(VENV)/.installed
+# pytest-xdist workers for the library tests and the notebook checks: one per core
+JOBS   ?= auto
 
 .PHONY: book test lint unit nbval bookcheck browser chromium lab notebooks bench clean
 
@@ -16,7 +19,27 @@ STAMP   = $(VENV)/.installed
 # project's own (tools/ipython_kernel_config.py): no user startup files, and no kernel warning a reader must ignore.
 PROFILE = $(VENV)/ipython/profile_default/ipython_kernel_config.py
 KERNELS = IPYTHONDIR=$(CURDIR)/$(VENV)/ipython
+# The book is built from the stored executed notebooks (execution off in _config.yml); --all re-reads every page.
 JUPYTER_BOOK = $(KERNELS) $(BIN)/jupyter-book build --all . -W -n --keep-going
+
+# A second OpenBLAS kernel for the notebook checks and the doctests, so that their verdict is the one another CPU
+# gives: LAPACK and BLAS results differ between CPUs in their last bits, and what the notebooks and docstrings print
+# must not. The notebooks are written (make notebooks) under the machine's own kernel; nbval and the doctests re-run
+# them under this one, and numpy's own loops without AVX2/AVX-512 (NPY_DISABLE_CPU_FEATURES; names this machine
+# lacks are ignored). x86-64: Prescott, the oldest kernel OpenBLAS dispatches to (Sandybridge passes too:
+# `make nbval SECOND_KERNEL=Sandybridge`). arm64: ARMV8, OpenBLAS's generic arm64 kernel (x86 names mean nothing
+# there); not tried on an arm64 machine. Elsewhere, or where numpy and scipy do not use OpenBLAS (macOS wheels use
+# Accelerate), the checks run under the machine's own kernel and say so.
+ARCH := $(shell uname -m)
+ifeq ($(ARCH),x86_64)
+SECOND_KERNEL ?= Prescott
+SECOND_NUMPY  ?= X86_V3 X86_V4 AVX512_ICL AVX512_SPR
+else ifneq ($(filter aarch64 arm64,$(ARCH)),)
+SECOND_KERNEL ?= ARMV8
+SECOND_NUMPY  ?=
+endif
+SECOND = OPENBLAS_CORETYPE=$(SECOND_KERNEL) NPY_DISABLE_CPU_FEATURES="$(SECOND_NUMPY)"
+CORE   = $(BIN)/python -c 'import numpy' 2>&1 | sed -n 's/^Core: //p' | head -n 1
 
 $(STAMP): requirements.txt pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -28,7 +51,8 @@ $(PROFILE): tools/ipython_kernel_config.py $(STAMP)
 	mkdir -p $(dir $(PROFILE))
 	cp tools/ipython_kernel_config.py $(PROFILE)
 
-book: $(STAMP) $(PROFILE)
+# Always the current library: every chapter is re-executed into its stored notebook first, then built.
+book: notebooks
 	$(JUPYTER_BOOK)
 	@echo "The book is at _build/html/index.html"
 
@@ -38,12 +62,24 @@ lint: $(STAMP)
 	$(BIN)/ruff check railride tests benchmarks tools book
 	$(BIN)/ruff format --check railride tests benchmarks tools
 
+# The library tests over every core; the doctests run here under the machine's own kernel, and again in nbval.
 unit: $(STAMP) $(PROFILE)
-	$(KERNELS) $(BIN)/python -m pytest tests --ignore=tests/test_browser.py
+	$(KERNELS) $(BIN)/python -m pytest -n $(JOBS) --dist loadgroup tests --ignore=tests/test_browser.py
 
+# Each chapter executed once, under the second kernel, its outputs compared with the stored notebook's (every text
+# MIME type and stream, after book/sanitize.cfg); the doctests under the same kernel. The first line names the
+# kernel in use, and refuses a "second" kernel that is the machine's own (a misspelt name falls back to it silently).
 nbval: $(STAMP) $(PROFILE)
-	$(KERNELS) $(BIN)/python -m pytest --nbval book --nbval-sanitize-with book/sanitize.cfg -p no:cacheprovider
+	@own=$$(OPENBLAS_VERBOSE=2 $(CORE)); second=$$(OPENBLAS_VERBOSE=2 $(SECOND) $(CORE)); \
+	if [ -z "$$own" ]; then echo "nbval: numpy does not use OpenBLAS here: the checks run under this machine's own kernel"; \
+	elif [ -z "$(SECOND_KERNEL)" ]; then echo "nbval: no second OpenBLAS kernel chosen for $(ARCH): the checks run under this machine's own ($$own)"; \
+	elif [ "$$own" = "$$second" ]; then echo "nbval: SECOND_KERNEL='$(SECOND_KERNEL)' gives this machine's own OpenBLAS kernel ($$own): pick another, e.g. make nbval SECOND_KERNEL=Sandybridge"; exit 1; \
+	else echo "nbval: OpenBLAS kernel $$second (this machine's own: $$own), numpy without: $(or $(SECOND_NUMPY),nothing)"; fi
+	$(KERNELS) $(SECOND) $(BIN)/python -m pytest -n $(JOBS) --dist loadfile -p no:cacheprovider \
+	  --nbval book --nbval-sanitize-with book/sanitize.cfg \
+	  tests/test_docstrings.py::test_every_docstring_example_runs_as_a_doctest
 
+# The strict build of the stored notebooks nbval has just checked (no execution).
 bookcheck: $(STAMP) $(PROFILE)
 	rm -rf _build
 	$(JUPYTER_BOOK)

@@ -3,14 +3,17 @@ title: "railride: geometric filtering and ride comfort, reproduced"
 author: railride developers
 copyright: "2026"
 only_build_toc_files: true
-# The chapters' sources are the MyST notebooks book/*.md; the executed book/*.ipynb beside them are derived
-# (tools/run_notebooks.py) for nbval, papermill and students, and are not built a second time.
-exclude_patterns: [_build, .venv, ".*", "**/.*", "**.ipynb_checkpoints", README.md, tests, benchmarks, tools, railride, "book/*.ipynb"]
+# The book is built from the stored executed notebooks book/CHAPTER.ipynb (tools/run_notebooks.py writes them from
+# their MyST sources book/CHAPTER.md, which are excluded here so that each chapter is read once, from the .ipynb; the
+# download button then serves the notebook). tests/test_book.py keeps this list equal to the chapters' sources.
+exclude_patterns: [_build, .venv, ".*", "**/.*", "**.ipynb_checkpoints", README.md, tests, benchmarks, tools, railride,
+                   book/intro.md, book/model.md, book/comfort.md, book/filtering.md, book/results.md, book/trust.md]
 
 execute:
-  # Every build re-runs every notebook (and `make book` passes --all, so Sphinx re-reads every page):
-  # the HTML always shows the current library.
-  execute_notebooks: force
+  # Never executed by the build: `make book` re-executes every chapter first (make notebooks), so the HTML always
+  # shows the current library; `make test` builds the notebooks nbval has just checked against the current library.
+  # ("auto" would re-execute a notebook stored without outputs, "cache" would key on the notebook alone.)
+  execute_notebooks: "off"
   timeout: 300
   allow_errors: false
 

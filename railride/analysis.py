@@ -344,9 +344,10 @@ class MinimaChain:
 
     Examples
     --------
+    >>> from railride.formatting import fixed
     >>> chain = MinimaChain(np.array([7.0, 8.0, 10.0]), np.array([70.0, 80.0, 100.0]))
-    >>> len(chain), chain.span, round(chain.rate, 6)  # a location proportional to the parameter
-    (3, 3.0, 1.0)
+    >>> len(chain), chain.span, fixed(chain.rate, 6)  # a location proportional to the parameter
+    (3, 3.0, '1.000000')
     """
 
     parameter: NDArray[np.float64]
@@ -381,11 +382,12 @@ class MinimaChain:
 
         Examples
         --------
+        >>> from railride.formatting import fixed
         >>> f_c = np.array([7.0, 8.0, 10.0])
         >>> abs(MinimaChain(f_c, np.array([21.6, 21.6, 21.6])).rate) < 1e-12  # a minimum that stays put
         True
-        >>> round(MinimaChain(f_c, 2.0 * f_c**2).rate, 6)  # x ~ parameter²
-        2.0
+        >>> fixed(MinimaChain(f_c, 2.0 * f_c**2).rate, 6)  # x ~ parameter²
+        '2.000000'
         >>> MinimaChain(np.array([8.0]), np.array([60.0])).rate
         Traceback (most recent call last):
         ...
@@ -434,11 +436,13 @@ def track_minima(
 
     Examples
     --------
-    Two minima, one proportional to the parameter and one fixed:
+    Two minima, one fixed and one proportional to the parameter (rates printed at 6 decimals: the fitted rate of
+    the fixed one is zero to rounding, of either sign, and ``fixed`` never prints ``-0.000000``):
 
+    >>> from railride.formatting import fixed
     >>> chains = track_minima([8.0, 8.1, 8.2], [[50.0, 100.0], [50.0, 101.25], [50.0, 102.5]])
-    >>> [(len(c), round(c.rate, 6)) for c in chains]
-    [(3, 0.0), (3, 1.0)]
+    >>> [(len(c), fixed(c.rate, 6)) for c in chains]
+    [(3, '0.000000'), (3, '1.000000')]
     """
     p = np.asarray(parameter, dtype=float)
     if p.ndim != 1 or p.size == 0 or not np.all(np.isfinite(p)) or np.any(np.diff(p) <= 0):

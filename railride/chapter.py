@@ -19,6 +19,7 @@ from typing import Any
 
 import numpy as np
 
+from railride.formatting import sig, significant
 from railride.paper import NOT_APPLICABLE, Comparison, assert_reproduced, published_values, reproduce
 from railride.plotting import apply_house_style
 from railride.vehicle import PAPER_VEHICLE, Vehicle, checked_vehicle, vehicle_from_file
@@ -29,6 +30,7 @@ __all__ = [
     "is_paper_vehicle",
     "vehicle_changes",
     "describe_vehicle",
+    "GLUED_DIGITS",
     "glue_values",
     "compare_with_paper",
     "html_table",
@@ -177,6 +179,17 @@ def describe_vehicle(vehicle: Vehicle) -> str:
     return f"a vehicle other than the paper's: Table 1 with {listed}"
 
 
+GLUED_DIGITS = 7
+"""Significant digits of every number :func:`glue_values` glues.
+
+Far above the last-bit differences between CPUs (LAPACK and BLAS kernels differ
+in the 15th or 16th digit), so the stored notebooks hold the same glued text on
+every machine; and two digits above the most any chapter's prose formats
+(``.4f`` of a value near 1, ``.4g``), so rounding once more for the prose gives
+what the unrounded value would.
+"""
+
+
 def _plain(name: str, value: Any) -> Any:
     if isinstance(value, (bool, np.bool_)):
         raise TypeError(f"glued value {name!r} is a bool; glue a number or a string")
@@ -196,10 +209,12 @@ def glue_values(values: Mapping[str, Any], *, digits: int = 4) -> str:
     """Glue every ``name: value`` of ``values`` for the prose (myst-nb ``{glue:text}``) and list them.
 
     Numbers are glued as plain Python ``int``/``float`` (so ``{glue:text}`name:.2f``` formats
-    them) and strings as text. The returned listing, one ``name = value`` per line
-    rounded to ``digits`` significant digits, is what the chapter prints in a
-    cell hidden in the HTML (tag ``remove-cell``; glued values survive it): nbval
-    compares it, so a changed number is reported by name.
+    them), a float rounded to :data:`GLUED_DIGITS` significant digits and never a
+    negative zero (:func:`railride.formatting.significant`); strings as text. The
+    returned listing, one ``name = value`` per line rounded to ``digits``
+    significant digits, is what the chapter prints in a cell hidden in the HTML
+    (tag ``remove-cell``; glued values survive it): nbval compares it, so a
+    changed number is reported by name.
 
     Parameters
     ----------
@@ -227,14 +242,23 @@ def glue_values(values: Mapping[str, Any], *, digits: int = 4) -> str:
     >>> print(glue_values({"f_bounce_hz": 1.1748, "n_points": 3}, digits=3))  # doctest: +SKIP
     f_bounce_hz = 1.17
     n_points = 3
+
+    The value glued for a float:
+
+    >>> significant(274.3481592795823, GLUED_DIGITS), significant(-0.0, GLUED_DIGITS)
+    (274.3482, 0.0)
     """
     from myst_nb import glue
 
     lines = []
     for name in sorted(values):
         value = _plain(name, values[name])
-        glue(name, value, display=False)
-        shown = f"{value:.{digits}g}" if isinstance(value, float) else str(value)
+        if isinstance(value, float):
+            glue(name, significant(value, GLUED_DIGITS), display=False)
+            shown = sig(value, digits)
+        else:
+            glue(name, value, display=False)
+            shown = str(value)
         lines.append(f"{name} = {shown}")
     return "\n".join(lines)
 

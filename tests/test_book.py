@@ -42,9 +42,25 @@ def _figure_directives():
     return found
 
 
+def _named_cells():
+    """Name -> notebooks of every code cell that shows its own output under a caption (myst-nb cell metadata
+    ``mystnb: figure: {name, caption}``, design decision D4), whose stored outputs display something."""
+    names = {}
+    for nb in NOTEBOOKS:
+        for cell in _cells(nb):
+            figure = cell.get("metadata", {}).get("mystnb", {}).get("figure", {})
+            shown = any(out.get("data") for out in cell.get("outputs", []))
+            if cell["cell_type"] == "code" and figure.get("name") and figure.get("caption") and shown:
+                names.setdefault(figure["name"], []).append(nb.name)
+    return names
+
+
 @pytest.mark.parametrize("item", sorted(PAPER_ITEMS))
 def test_every_paper_figure_and_table_is_reproduced_once_and_captioned(item):
-    glued = _glued()
+    glued, named = _glued(), _named_cells()
+    if item in named:  # shown by the cell that makes it (D4)
+        assert len(named[item]) == 1 and item not in glued, f"{item} is shown more than once: {named[item]}"
+        return
     assert item in glued, f"{item} ({PAPER_ITEMS[item]}) is not reproduced by any notebook"
     assert len(glued[item]) == 1, f"{item} is glued more than once: {glued[item]}"
     assert item in _figure_directives(), f"{item} is glued but never shown with a {{glue:figure}} caption"
@@ -57,14 +73,48 @@ def test_every_chapter_notebook_is_in_the_table_of_contents():
 
 
 @pytest.mark.parametrize("nb", NOTEBOOKS, ids=[n.name for n in NOTEBOOKS])
-def test_notebook_is_stored_executed_without_errors_or_stderr(nb):
-    for i, cell in enumerate(_cells(nb)):
-        if cell["cell_type"] != "code":
-            continue
-        assert cell["execution_count"] is not None, f"cell {i} was never executed"
+def test_notebook_is_stored_executed_in_full_in_one_run_without_errors_or_stderr(nb):
+    """nbval checks only the cells a stored notebook holds as executed, and the build shows what is stored: a notebook
+    stored unexecuted, partly executed, run out of order or holding an error would pass both."""
+    code = [cell for cell in _cells(nb) if cell["cell_type"] == "code"]
+    counts = [cell["execution_count"] for cell in code]
+    assert counts == list(range(1, len(code) + 1)), f"not executed top to bottom in one fresh kernel: {counts}"
+    for i, cell in enumerate(code):
         for out in cell["outputs"]:
-            assert out["output_type"] != "error", f"cell {i} stores an error"
-            assert out.get("name") != "stderr", f"cell {i} stores stderr output"
+            assert out["output_type"] != "error", f"code cell {i} stores an error"
+            assert out.get("name") != "stderr", f"code cell {i} stores stderr output"
+
+
+def _texts(out):
+    """Every text an output displays: a stream's text and each text MIME type (glued ones included)."""
+    if out["output_type"] == "stream":
+        yield _source({"source": out["text"]})
+    for key, value in out.get("data", {}).items():
+        if "text/" in key:
+            yield value if isinstance(value, str) else "".join(value)
+
+
+NUMBER = re.compile(r"(?<![\w.#&-])(-?)(\d+\.\d+|\d+)(?:[eE][-+]?\d+)?(?![\w.])")
+FULL_PRECISION = 12  # significant digits: no number means that many; a float's repr shows 15 to 17
+
+
+@pytest.mark.parametrize("nb", NOTEBOOKS, ids=[n.name for n in NOTEBOOKS])
+def test_notebook_outputs_print_numbers_at_their_precision_never_a_full_repr_or_a_negative_zero(nb):
+    """What nbval compares must be the same on every CPU: LAPACK and BLAS differ between machines in a float's last
+    bits (design decision D3). A float printed whole, or a zero printed with a sign, differs on another machine."""
+    problems = []
+    for i, cell in enumerate(c for c in _cells(nb) if c["cell_type"] == "code"):
+        for out in cell["outputs"]:
+            for text in _texts(out):
+                for sign, digits in NUMBER.findall(text):
+                    significant = digits.replace(".", "").lstrip("0")
+                    if len(significant) >= FULL_PRECISION:
+                        problems.append(f"code cell {i}: {sign}{digits}")
+                    elif sign and not significant:
+                        problems.append(f"code cell {i}: negative zero {sign}{digits}")
+    assert not problems, f"{len(problems)} number(s) printed at full precision or as -0:\n" + "\n".join(
+        sorted(set(problems))[:40]
+    )
 
 
 @pytest.mark.parametrize("nb", NOTEBOOKS, ids=[n.name for n in NOTEBOOKS])
@@ -85,6 +135,27 @@ def _cell_key(cell):
 
 def test_every_chapter_has_a_text_source_and_an_executed_notebook():
     assert {p.stem for p in SOURCES} == {p.stem for p in NOTEBOOKS}
+
+
+def test_the_book_is_built_from_the_stored_notebooks_without_executing_them():
+    """Design decision D2: the build reads each chapter once, from its stored .ipynb, and never executes it (make book
+    runs make notebooks first; make test builds what nbval has just checked)."""
+    import fnmatch
+
+    import yaml
+
+    config = yaml.safe_load((ROOT / "_config.yml").read_text(encoding="utf-8"))
+    assert config["execute"]["execute_notebooks"] == "off"
+    excluded = config["exclude_patterns"]
+    pages = sorted(p.relative_to(ROOT).as_posix() for p in (ROOT / "book").glob("*.*") if p.suffix in (".md", ".ipynb"))
+    built = [p for p in pages if not any(fnmatch.fnmatch(p, pattern) for pattern in excluded)]
+    assert sorted(built) == sorted(
+        [nb.relative_to(ROOT).as_posix() for nb in NOTEBOOKS]
+        + [p.relative_to(ROOT).as_posix() for p in (ROOT / "book").glob("*.md") if p not in SOURCES]
+    ), f"built pages: {built}"
+    makefile = (ROOT / "Makefile").read_text(encoding="utf-8")
+    assert re.search(r"^book: notebooks\b", makefile, re.M), "make book must re-execute the chapters first"
+    assert "--all" in makefile, "Sphinx re-reads only changed pages unless it is told --all"
 
 
 @pytest.mark.parametrize("src", SOURCES, ids=[p.name for p in SOURCES])

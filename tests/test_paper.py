@@ -25,8 +25,10 @@ def test_tolerances_are_tight_and_every_known_deviation_is_explained(entry):
 
 
 @pytest.mark.parametrize("entry", [e for e in ENTRIES if e.known_deviation is not None], ids=lambda e: e.id)
-def test_a_recorded_deviation_is_real_so_no_note_goes_stale(entry):
-    # If a fix brings the value back to the paper, the entry must lose its note and known deviation.
+def test_every_recorded_deviation_in_the_toml_lies_beyond_the_tight_tolerance(entry):
+    # The TOML's own numbers: a recorded deviation is one no tight tolerance would pass (an upper bound: exceeded).
+    # That the computed value still shows it is the first test's check (compare() with the known deviation fails
+    # a value that a fix brought back to the paper, so the note cannot go stale).
     if entry.comparison == "upper_bound":
         assert entry.known_deviation > 0
     else:

@@ -246,3 +246,45 @@ def test_licences_are_stated_in_licence_file_readme_and_book_footer():
     readme = (ROOT / "README.md").read_text(encoding="utf-8")
     assert "## Licence" in readme and "MIT" in readme and "CC BY 4.0" in readme
     assert "CC BY 4.0" in BOOK_CONFIG["html"]["extra_footer"]
+
+
+def _imported_distributions(paths):
+    """Distribution name (lower case) -> modules of ``paths`` that import it, for every module not in the standard
+    library or railride itself (any ``import`` or ``from ... import``, at the top or inside a function)."""
+    import ast
+    from importlib.metadata import packages_distributions
+
+    owners = packages_distributions()
+    found: dict[str, set[str]] = {}
+    for path in paths:
+        for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+            if isinstance(node, ast.Import):
+                names = [a.name for a in node.names]
+            elif isinstance(node, ast.ImportFrom) and node.level == 0 and node.module:
+                names = [node.module]
+            else:
+                continue
+            for name in names:
+                top = name.split(".")[0]
+                if top in sys.stdlib_module_names or top in ("railride", "__future__"):
+                    continue
+                for dist in owners.get(top, [top]):
+                    found.setdefault(dist.lower(), set()).add(path.relative_to(ROOT).as_posix())
+    return found
+
+
+def _declared(requirements):
+    return {re.split(r"[<>=!~;\[ ]", r, maxsplit=1)[0].lower() for r in requirements}
+
+
+def test_pip_install_alone_brings_every_package_the_library_and_its_command_line_import():
+    """`pip install .` must be enough for `railride reproduce` (and every command); the chapters' helpers
+    (railride/chapter.py: pandas, myst-nb, IPython) need the `book` extra, which must declare them."""
+    book_only = {ROOT / "railride" / "chapter.py"}
+    library = sorted(set((ROOT / "railride").rglob("*.py")) - book_only)
+    project = PYPROJECT["project"]
+    missing = {d: m for d, m in _imported_distributions(library).items() if d not in _declared(project["dependencies"])}
+    assert not missing, f"imported by the library but not in [project].dependencies: {missing}"
+    book = _declared(project["dependencies"]) | _declared(project["optional-dependencies"]["book"])
+    missing = {d: m for d, m in _imported_distributions(book_only).items() if d not in book}
+    assert not missing, f"imported by railride/chapter.py but not in the book extra: {missing}"

@@ -1,70 +1,220 @@
-"""``railride reproduce`` writes every paper figure and table from the same functions as the book, reproducibly."""
+"""``railride reproduce`` writes every paper figure and table, with the values the library computes, reproducibly.
+
+``reproduce`` runs twice per session (module fixtures, one xdist group): once for Table 1, as ``--json``, and once
+for another vehicle. The values in its CSV files are checked against the library's own functions called here
+(``comfort_index``, ``acceleration_psd``, ``weighting_gain``, ``filtering_velocities``, the vehicle's fields), and
+every CSV and Markdown file against the same data computed again in this process, byte for byte.
+"""
 
 from __future__ import annotations
 
 import csv
 import json
+import math
 
+import numpy as np
 import pytest
 
+import railride as rr
 from railride.figures import PAPER_FIGURES
+from railride.figures.base import markdown_table, write_csv
 from railride.paper import PAPER_ITEMS
 
+pytestmark = pytest.mark.xdist_group("reproduce")
+
 FIGURE_KEYS = [f"fig{int(k.split('-')[1]):02d}" for k in PAPER_ITEMS if k.startswith("fig-")]
+OTHER = {"carbody_mass": 40800.0, "secondary_vertical_damping": 45000.0}
+REL = 1e-8  # the CSV files hold 10 significant digits
+
+
+def _run(run_cli, out, *extra):
+    result = run_cli("reproduce", "--out", str(out), *extra)
+    assert result.returncode == 0, result.stderr
+    return result
 
 
 @pytest.fixture(scope="module")
-def two_runs(tmp_path_factory):
-    from railride.cli import main
+def table1_run(tmp_path_factory, run_cli):
+    """``railride reproduce --out DIR --json`` for Table 1: (the folder, the JSON document it printed)."""
+    out = tmp_path_factory.mktemp("reproduce") / "out"
+    return out, json.loads(_run(run_cli, out, "--json").stdout)
 
-    out = [tmp_path_factory.mktemp("rep") / "out", tmp_path_factory.mktemp("rep") / "out"]
-    for o in out:
-        assert main(["reproduce", "--out", str(o)]) == 0
-    return out
+
+@pytest.fixture(scope="module")
+def other_run(tmp_path_factory, run_cli):
+    """``railride reproduce --vehicle FILE`` for a vehicle other than Table 1: (the folder, the vehicle)."""
+    tmp = tmp_path_factory.mktemp("reproduce-other")
+    vehicle_file = tmp / "v.toml"
+    vehicle_file.write_text("".join(f"{k} = {v!r}\n" for k, v in OTHER.items()), encoding="utf-8")
+    _run(run_cli, tmp / "out", "--vehicle", str(vehicle_file))
+    return tmp / "out", rr.PAPER_VEHICLE.replace(**OTHER)
+
+
+def _rows(path):
+    with open(path, encoding="utf-8", newline="") as fh:
+        return list(csv.DictReader(fh))
+
+
+def _row(rows, **where):
+    (row,) = [r for r in rows if all(float(r[k]) == v for k, v in where.items())]
+    return row
 
 
 def test_every_paper_figure_is_registered_for_the_export():
     assert sorted(PAPER_FIGURES) == sorted(FIGURE_KEYS)
 
 
-def test_reproduce_writes_png_pdf_and_csv_of_every_figure_and_csv_and_markdown_of_the_tables(two_runs):
-    names = {p.name for p in two_runs[0].iterdir()}
+def test_reproduce_writes_png_pdf_and_csv_of_every_figure_and_csv_and_markdown_of_the_tables(table1_run):
+    out, _ = table1_run
+    names = {p.name for p in out.iterdir()}
     for key in FIGURE_KEYS:
         assert {f"{key}.png", f"{key}.pdf", f"{key}.csv"} <= names, key
     for table in ("table01", "table02", "scorecard"):
         assert {f"{table}.csv", f"{table}.md"} <= names, table
-    assert all((two_runs[0] / n).stat().st_size > 0 for n in names)
+    assert all((out / n).stat().st_size > 0 for n in names)
+    assert all((out / n).read_bytes().startswith(b"\x89PNG") for n in names if n.endswith(".png"))
+    assert all((out / n).read_bytes().startswith(b"%PDF") for n in names if n.endswith(".pdf"))
 
 
-def test_two_runs_give_byte_identical_csv_and_markdown(two_runs):
-    first, second = two_runs
-    for path in sorted(first.glob("*.csv")) + sorted(first.glob("*.md")):
-        assert path.read_bytes() == (second / path.name).read_bytes(), path.name
+def test_reproduce_json_lists_exactly_the_files_it_wrote(table1_run):
+    out, doc = table1_run
+    assert sorted(doc["files"]) == sorted(p.name for p in out.iterdir())
 
 
-def test_figure_csv_equals_the_data_the_book_plots(two_runs):
-    from railride import PAPER_VEHICLE
+def test_every_csv_and_markdown_file_equals_the_data_computed_again_byte_for_byte(table1_run, tmp_path):
+    """Reproducible (no unseeded draw, no order that varies) and the very data the book plots, figure by figure."""
+    from railride.figures.comfort import table2_columns
+    from railride.figures.model import table1_columns
+    from railride.paper import scorecard_columns
 
-    data = PAPER_FIGURES["fig12"].data(PAPER_VEHICLE)
-    with open(two_runs[0] / "fig12.csv", encoding="utf-8") as fh:
-        rows = list(csv.DictReader(fh))
-    cols = data.columns()
-    assert list(rows[0]) == list(cols)
-    first = next(iter(cols))
-    assert len(rows) == len(cols[first])
-    assert float(rows[-1][first]) == pytest.approx(float(list(cols[first])[-1]), rel=1e-9)
+    out, _ = table1_run
+    again = {key: item.data(rr.PAPER_VEHICLE).columns() for key, item in PAPER_FIGURES.items()}
+    tables = {
+        "table01": table1_columns(rr.PAPER_VEHICLE),
+        "table02": table2_columns(),
+        "scorecard": scorecard_columns(rr.PAPER_VEHICLE),
+    }
+    for name, columns in {**again, **tables}.items():
+        write_csv(columns, tmp_path / f"{name}.csv")
+        assert (out / f"{name}.csv").read_bytes() == (tmp_path / f"{name}.csv").read_bytes(), f"{name}.csv"
+    for name, columns in tables.items():
+        assert (out / f"{name}.md").read_text(encoding="utf-8") == markdown_table(columns), f"{name}.md"
+    assert sorted(p.name for p in out.glob("*.csv")) == sorted(f"{n}.csv" for n in {**again, **tables})
 
 
-def test_scorecard_of_another_vehicle_says_the_paper_does_not_apply(tmp_path):
-    from railride.cli import main
+@pytest.mark.parametrize("speed_kmh", [50.0, 150.0, 250.0])
+def test_fig12_csv_holds_the_comfort_index_at_every_point(table1_run, speed_kmh):
+    out, _ = table1_run
+    row = _row(_rows(out / "fig12.csv"), speed_kmh=speed_kmh)
+    ci = rr.comfort_index(rr.PAPER_VEHICLE, speed_kmh, "low")
+    for point in rr.POINTS:
+        assert float(row[f"N_MV_{point}"]) == pytest.approx(getattr(ci, point), rel=REL), point
 
-    vehicle = tmp_path / "v.toml"
-    vehicle.write_text("carbody_mass = 40800.0\n")
-    out = tmp_path / "out"
-    assert main(["reproduce", "--out", str(out), "--vehicle", str(vehicle), "--json"]) == 0
-    with open(out / "scorecard.csv", encoding="utf-8") as fh:
-        verdicts = {row["verdict"] for row in csv.DictReader(fh)}
+
+@pytest.mark.parametrize(("speed_kmh", "bending_hz"), [(100.0, 7.0), (250.0, 10.0)])
+def test_fig13_csv_holds_the_comfort_index_of_the_vehicle_with_that_bending_frequency(
+    table1_run, speed_kmh, bending_hz
+):
+    out, _ = table1_run
+    row = _row(_rows(out / "fig13.csv"), speed_kmh=speed_kmh, bending_hz=bending_hz)
+    ci = rr.comfort_index(rr.PAPER_VEHICLE.with_bending_frequency(bending_hz), speed_kmh, "low")
+    for point in rr.POINTS:
+        assert float(row[f"N_MV_{point}"]) == pytest.approx(getattr(ci, point), rel=REL), point
+
+
+def test_fig09_csv_holds_the_acceleration_psd_at_every_point(table1_run):
+    out, _ = table1_run
+    rows = _rows(out / "fig09.csv")
+    speeds, freqs = [50.0, 250.0], [1.0, 8.0, 15.0]
+    psd = rr.acceleration_psd(rr.point_transfer(rr.PAPER_VEHICLE, freqs), speeds, "low")  # (speed, point, f)
+    for i, v in enumerate(speeds):
+        for k, f in enumerate(freqs):
+            row = _row(rows, speed_kmh=v, f_hz=f)
+            for j, point in enumerate(rr.POINTS):
+                assert float(row[f"psd_{point}_m2s4_per_rads"]) == pytest.approx(psd[i, j, k], rel=REL), (v, f)
+
+
+@pytest.mark.parametrize(
+    ("key", "columns"), [("fig02", {"a": "gain_Wa", "b": "gain_Wb"}), ("fig03", {"ab": "gain_Wab"})]
+)
+def test_weighting_csv_holds_the_weighting_gains(table1_run, key, columns):
+    out, _ = table1_run
+    rows = _rows(out / f"{key}.csv")[::40]
+    f = np.array([float(r["f_hz"]) for r in rows])
+    for which, column in columns.items():
+        np.testing.assert_allclose([float(r[column]) for r in rows], rr.weighting_gain(f, which), rtol=REL)
+
+
+@pytest.mark.parametrize("key", ["fig07", "fig08"])
+def test_filtering_csv_holds_the_filtering_velocities(table1_run, key):
+    out, _ = table1_run
+    rows = _rows(out / f"{key}.csv")
+    assert rows
+    for f_hz in sorted({float(r["f_hz"]) for r in rows}):
+        expected = {
+            (fam.equation, int(n)): v
+            for fam in rr.filtering_velocities(rr.PAPER_VEHICLE, f_hz)
+            for n, v in zip(fam.n, fam.speed_kmh, strict=True)
+        }
+        written = {(int(r["equation"]), int(r["n"])): float(r["speed_kmh"]) for r in rows if float(r["f_hz"]) == f_hz}
+        assert written, f_hz
+        for eq_n, v in written.items():
+            assert v == pytest.approx(expected[eq_n], rel=REL), (f_hz, eq_n)
+
+
+# The unit column of Table 1 -> the factor to SI, written out here (not read from the library).
+UNIT_FACTORS = {
+    "10³ kg": 1e3,
+    "m": 1.0,
+    "10⁶ kg·m²": 1e6,
+    "10⁹ N·m²": 1e9,
+    "–": 1.0,
+    "10³ kg·m²": 1e3,
+    "MN/m": 1e6,
+    "kN·s/m": 1e3,
+}
+
+
+def _table1_agrees(path, vehicle):
+    fields = vehicle.as_dict()
+    rows = _rows(path)
+    assert sorted(r["field"] for r in rows) == sorted(fields)
+    for r in rows:
+        assert float(r["value"]) * UNIT_FACTORS[r["unit"]] == pytest.approx(fields[r["field"]], rel=1e-3), r["field"]
+
+
+def test_table1_csv_holds_the_vehicle_in_the_units_it_states(table1_run):
+    _table1_agrees(table1_run[0] / "table01.csv", rr.PAPER_VEHICLE)
+
+
+def _shown_equals(text: str, value: float) -> bool:
+    """``text`` is ``value`` at the precision it is shown (half a unit of its last digit)."""
+    mantissa = text.strip().lower().split("e")[0]
+    decimals = len(mantissa.split(".")[1]) if "." in mantissa else 0
+    exponent = int(text.lower().split("e")[1]) if "e" in text.lower() else 0
+    return math.isclose(float(text), value, rel_tol=0, abs_tol=0.5 * 10.0 ** (exponent - decimals) * (1 + 1e-9))
+
+
+def test_scorecard_csv_holds_the_values_the_library_reproduces(table1_run):
+    rows = _rows(table1_run[0] / "scorecard.csv")
+    assert {r["id"] for r in rows} == {e.id for e in rr.paper.published_values()}
+    for r in rows:
+        assert _shown_equals(r["ours"], rr.paper.reproduce(r["id"])), (r["id"], r["ours"])
+
+
+def test_another_vehicle_reaches_every_file_and_its_scorecard_says_the_paper_does_not_apply(other_run, table1_run):
+    out, vehicle = other_run
+    verdicts = {row["verdict"] for row in _rows(out / "scorecard.csv")}
     assert verdicts == {"paper's value does not apply (not the vehicle of Table 1)"}
+    _table1_agrees(out / "table01.csv", vehicle)
+    row = _row(_rows(out / "fig12.csv"), speed_kmh=250.0)
+    ci = rr.comfort_index(vehicle, 250.0, "low")
+    for point in rr.POINTS:
+        assert float(row[f"N_MV_{point}"]) == pytest.approx(getattr(ci, point), rel=REL), point
+    unchanged = {"fig01", "fig02", "fig03", "fig05", "fig06", "table02"}  # geometry, weighting, comfort scale
+    for path in sorted(out.glob("*.csv")):
+        same = path.read_bytes() == (table1_run[0] / path.name).read_bytes()
+        assert same == (path.stem in unchanged), f"{path.name}: {'unchanged' if same else 'changed'} by the vehicle"
 
 
 def test_reproduce_refuses_an_output_path_that_is_a_file(tmp_path, capsys):
@@ -77,11 +227,3 @@ def test_reproduce_refuses_an_output_path_that_is_a_file(tmp_path, capsys):
     assert exc.value.code == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and err[0].startswith("railride: error: output folder")
-
-
-def test_reproduce_json_lists_the_files(tmp_path, capsys):
-    from railride.cli import main
-
-    assert main(["reproduce", "--out", str(tmp_path / "o"), "--json"]) == 0
-    doc = json.loads(capsys.readouterr().out)
-    assert "fig13.pdf" in doc["files"] and "scorecard.md" in doc["files"]
