@@ -62,22 +62,24 @@ lint: $(STAMP)
 	$(BIN)/ruff check railride tests benchmarks tools book
 	$(BIN)/ruff format --check railride tests benchmarks tools
 
-# The library tests over every core; the doctests run here under the machine's own kernel, and again in nbval.
+# The library tests over every core (tests/conftest.py hands the long ones out first), under the machine's own
+# kernel; the doctests run with the notebook checks, under the second kernel.
+DOCTESTS = tests/test_docstrings.py::test_every_docstring_example_runs_as_a_doctest
 unit: $(STAMP) $(PROFILE)
-	$(KERNELS) $(BIN)/python -m pytest -n $(JOBS) --dist loadgroup tests --ignore=tests/test_browser.py
+	$(KERNELS) $(BIN)/python -m pytest -n $(JOBS) --dist loadgroup tests --ignore=tests/test_browser.py \
+	  --deselect $(DOCTESTS)
 
 # Each chapter executed once, under the second kernel, its outputs compared with the stored notebook's (every text
 # MIME type and stream, after book/sanitize.cfg); the doctests under the same kernel. The first line names the
 # kernel in use, and refuses a "second" kernel that is the machine's own (a misspelt name falls back to it silently).
 nbval: $(STAMP) $(PROFILE)
-	@own=$$(OPENBLAS_VERBOSE=2 $(CORE)); second=$$(OPENBLAS_VERBOSE=2 $(SECOND) $(CORE)); \
+	@own=$$(env -u OPENBLAS_CORETYPE -u NPY_DISABLE_CPU_FEATURES OPENBLAS_VERBOSE=2 $(CORE)); second=$$(OPENBLAS_VERBOSE=2 $(SECOND) $(CORE)); \
 	if [ -z "$$own" ]; then echo "nbval: numpy does not use OpenBLAS here: the checks run under this machine's own kernel"; \
 	elif [ -z "$(SECOND_KERNEL)" ]; then echo "nbval: no second OpenBLAS kernel chosen for $(ARCH): the checks run under this machine's own ($$own)"; \
 	elif [ "$$own" = "$$second" ]; then echo "nbval: SECOND_KERNEL='$(SECOND_KERNEL)' gives this machine's own OpenBLAS kernel ($$own): pick another, e.g. make nbval SECOND_KERNEL=Sandybridge"; exit 1; \
 	else echo "nbval: OpenBLAS kernel $$second (this machine's own: $$own), numpy without: $(or $(SECOND_NUMPY),nothing)"; fi
 	$(KERNELS) $(SECOND) $(BIN)/python -m pytest -n $(JOBS) --dist loadfile -p no:cacheprovider \
-	  --nbval book --nbval-sanitize-with book/sanitize.cfg \
-	  tests/test_docstrings.py::test_every_docstring_example_runs_as_a_doctest
+	  --nbval book --nbval-sanitize-with book/sanitize.cfg $(DOCTESTS)
 
 # The strict build of the stored notebooks nbval has just checked (no execution).
 bookcheck: $(STAMP) $(PROFILE)

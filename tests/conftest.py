@@ -1,4 +1,4 @@
-"""Shared fixtures and the hypothesis profiles of the test suite.
+"""Shared fixtures, the hypothesis profiles of the test suite, and the order in which pytest-xdist hands tests out.
 
 Profiles: ``ci`` (the default, and what CI=true runs) is deterministic — derandomised, so every run draws the
 same examples, with no example database and no deadline (the machine is shared) — and keeps the property tests to
@@ -38,6 +38,21 @@ _profile = os.environ.get("HYPOTHESIS_PROFILE", "ci")
 if os.environ.get("CI", "").lower() == "true":
     _profile = "ci"
 settings.load_profile(_profile)
+
+
+# pytest-xdist (`make unit` runs the tests over every core, --dist loadgroup) hands tests out in collection order,
+# an xdist_group as one unit. The few long ones (a chapter executed on another vehicle, `railride reproduce`, the
+# property tests over random vehicles) go first, so that no worker is left alone with one of them at the end.
+# Everything else keeps its order; a run without xdist is unaffected but for the order.
+LONG_FIRST = ("test_reproduce.py", "test_rerun.py", "test_properties.py")
+
+
+def pytest_collection_modifyitems(config, items):
+    def rank(item) -> int:
+        name = item.path.name
+        return LONG_FIRST.index(name) if name in LONG_FIRST else len(LONG_FIRST)
+
+    items.sort(key=rank)  # stable: within a file, and for every other file, the collected order
 
 
 @dataclass(frozen=True)

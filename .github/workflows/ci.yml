@@ -1,5 +1,6 @@
-# CI: the README's test command (`make test`: ruff, pytest, nbval, strict book build, browser checks) on every push
-# and pull request. The built book and the browser screenshots are kept as artifacts, also when a check fails.
+# CI: the README's test command (`make test`: ruff, pytest, nbval under a second OpenBLAS kernel, strict book build,
+# browser checks) on every push and pull request. The built book and the browser screenshots are kept as artifacts,
+# also when a check fails.
 name: CI
 
 on:
@@ -17,6 +18,12 @@ concurrency:
 jobs:
   test:
     name: make test
+    # Any x86-64 runner gives the same verdict: the runners are a mix of CPU models (Intel, AMD; with and without
+    # AVX-512), and what the notebooks and doctests print does not depend on the CPU. `make test` re-runs nbval and the
+    # doctests under a second OpenBLAS kernel (Prescott, and numpy without AVX2/AVX-512) to keep it so.
+    # arm64 was considered and is not run: the Makefile would use OpenBLAS's generic ARMV8 kernel as the second one,
+    # but nobody has run `make test` on an arm64 machine yet. To try it, add a job with `runs-on: ubuntu-24.04-arm`
+    # (debian:trixie and setup-python both have arm64 builds).
     runs-on: ubuntu-24.04
     # Chromium from a distribution's packages: on Ubuntu, `chromium` and `chromium-browser` are only transitional
     # debs that install the snap, and the runner's preinstalled Chrome is not a distribution package. Debian still
