@@ -288,3 +288,21 @@ def test_pip_install_alone_brings_every_package_the_library_and_its_command_line
     book = _declared(project["dependencies"]) | _declared(project["optional-dependencies"]["book"])
     missing = {d: m for d, m in _imported_distributions(book_only).items() if d not in book}
     assert not missing, f"imported by railride/chapter.py but not in the book extra: {missing}"
+
+
+def test_the_wheel_holds_every_module_and_data_file_of_the_package(tmp_path):
+    """A plain `pip install .` (not editable) gets every subpackage (`railride.figures`, ...) and data file."""
+    import zipfile
+
+    src = tmp_path / "src"  # built from a copy: setuptools leaves a build/ folder behind
+    src.mkdir()
+    for name in ("pyproject.toml", "README.md", "LICENSE"):
+        shutil.copy(ROOT / name, src / name)
+    shutil.copytree(ROOT / "railride", src / "railride", ignore=shutil.ignore_patterns("__pycache__"))
+    wheel_args = ["wheel", "--quiet", "--no-deps", "--no-build-isolation", "-w", str(tmp_path / "dist"), "."]
+    done = _run([sys.executable, "-m", "pip", *wheel_args], src)
+    assert done.returncode == 0, done.stdout + done.stderr
+    (wheel,) = (tmp_path / "dist").glob("railride-*.whl")
+    packed = set(zipfile.ZipFile(wheel).namelist())
+    sources = {p.relative_to(ROOT).as_posix() for p in (ROOT / "railride").rglob("*") if p.suffix in (".py", ".toml")}
+    assert sources and sources <= packed, f"not in the wheel: {sorted(sources - packed)}"
