@@ -13,7 +13,7 @@ STAMP   = $(VENV)/.installed
 # pytest-xdist workers for the library tests and the notebook checks: one per core
 JOBS   ?= auto
 
-.PHONY: book test lint unit nbval bookcheck browser chromium lab notebooks bench clean
+.PHONY: book test lint unit nbval bookcheck browser labcheck chromium lab notebooks bench clean
 
 # Every kernel a target starts (the book build, nbval, papermill, make notebooks) uses a fresh IPython profile of the
 # project's own (tools/ipython_kernel_config.py): no user startup files, and no kernel warning a reader must ignore.
@@ -47,16 +47,19 @@ $(STAMP): requirements.txt pyproject.toml
 	$(BIN)/python -m pip install --quiet --disable-pip-version-check --no-deps --no-build-isolation -e .
 	touch $(STAMP)
 
+# The same configuration also goes where every kernel started from .venv reads it (sys.prefix/etc/ipython), so a
+# student's papermill run or JupyterLab session started by hand shows no kernel warning either.
 $(PROFILE): tools/ipython_kernel_config.py $(STAMP)
-	mkdir -p $(dir $(PROFILE))
+	mkdir -p $(dir $(PROFILE)) $(VENV)/etc/ipython
 	cp tools/ipython_kernel_config.py $(PROFILE)
+	cp tools/ipython_kernel_config.py $(VENV)/etc/ipython/ipython_kernel_config.py
 
 # Always the current library: every chapter is re-executed into its stored notebook first, then built.
 book: notebooks
 	$(JUPYTER_BOOK)
 	@echo "The book is at _build/html/index.html"
 
-test: lint unit nbval bookcheck browser
+test: lint unit nbval bookcheck browser labcheck
 
 lint: $(STAMP)
 	$(BIN)/ruff check railride tests benchmarks tools book
@@ -67,7 +70,7 @@ lint: $(STAMP)
 DOCTESTS = tests/test_docstrings.py::test_every_docstring_example_runs_as_a_doctest
 unit: $(STAMP) $(PROFILE)
 	$(KERNELS) $(BIN)/python -m pytest -n $(JOBS) --dist loadgroup tests --ignore=tests/test_browser.py \
-	  --deselect $(DOCTESTS)
+	  --ignore=tests/test_lab.py --deselect $(DOCTESTS)
 
 # Each chapter executed once, under the second kernel, its outputs compared with the stored notebook's (every text
 # MIME type and stream, after book/sanitize.cfg); the doctests under the same kernel. The first line names the
@@ -89,6 +92,11 @@ bookcheck: $(STAMP) $(PROFILE)
 # Opens every page of the built book in headless Chromium (tests/test_browser.py); screenshots in _build/screenshots.
 browser: $(STAMP) $(PROFILE) chromium
 	$(BIN)/python -m pytest tests/test_browser.py -p no:cacheprovider
+
+# Two chapters opened, run and saved in JupyterLab (jupyterlab-myst) in headless Chromium (tests/test_lab.py): their
+# figures show, no MyST is left raw, and git status stays clean; screenshots in _build/screenshots.
+labcheck: $(STAMP) $(PROFILE) chromium
+	$(KERNELS) $(BIN)/python -m pytest tests/test_lab.py -p no:cacheprovider
 
 # Debian's Chromium for the browser test, where it can be installed (root and apt-get); elsewhere the test skips.
 chromium:

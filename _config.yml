@@ -73,6 +73,9 @@ sphinx:
     html_css_files: [railride.css]  # glued tables and printed output at the column width
     html_context:
       default_mode: auto  # the theme follows the reader's system (left empty: a console error on a first visit)
+    # Markdown outputs (the sentences the chapters print with their computed numbers, chapter.say) are MyST: their
+    # $math$ is typeset, as JupyterLab (jupyterlab-myst) does.
+    nb_render_markdown_format: myst
     nb_execution_raise_on_error: true
     nb_execution_show_tb: true
     # One numbering: the captions carry the paper's own numbers ("**Fig. 9.** ..."); Sphinx adds none.
