@@ -42,10 +42,33 @@ N_MAX_RANGE = (1, 10_000)
 """Accepted ``n_max`` for the filtering velocities (the paper uses 15). At ``n = 10 000`` every filtering
 velocity of an accepted vehicle at 8 Hz is below 0.2 km/h; the bound also keeps the output small."""
 
-STEP_RANGE_HZ = (1e-5, 0.1)
+STEP_RANGE_HZ = (1e-4, 0.1)
 """Accepted spacing ``df_hz`` of a comfort grid [Hz]: coarser grids miss the resonance peaks and the
-filtering notches (on a 0.5 Hz grid N_MVZ is off by several per cent); finer than 1e-5 Hz would need
-millions of nodes over the 0.5–20 Hz band."""
+filtering notches (on a 0.5 Hz grid N_MVZ is off by several per cent); 1e-4 Hz puts 195 000 nodes on the
+0.5–20 Hz band, and the check that halves the grid doubles that, which is as far as :data:`MAX_NODES` goes. A
+finer step is never needed: the grid is refined automatically where a resonance or the wheelset delays ask for
+it."""
+
+MEMORY_BUDGET_BYTES = 2 * 1024**3
+"""The memory one call may use: 2 GiB. Every size a caller chooses (grid nodes, speeds, samples of a record,
+records) is bounded below so that the arrays of one call fit this budget, and it is checked *before* anything
+is allocated; the bounds below say what each costs."""
+
+MAX_NODES = 400_000
+"""Largest frequency grid solved for a vehicle [nodes]. A solved node keeps 12 complex transfer values (192 B);
+the 7×7 solves run in blocks of :data:`SOLVE_BLOCK` nodes, so a 400 000-node transfer holds 77 MB and its solve
+about 60 MB more. The bound is set by time rather than memory: about 13 µs of CPU per node on the project's
+2-core machine, 5 s for the largest grid."""
+
+SOLVE_BLOCK = 16_384
+"""Frequency nodes solved at once (the 7×7 dynamic stiffness, its inverse and its condition number take about
+3.5 kB per node: 57 MB per block)."""
+
+MAX_EVALUATIONS = 2**23
+"""Largest number of (speed, frequency node) pairs one call evaluates: about 8.4 million, e.g. 17 000 speeds on
+the default 489-node grid. A returned PSD takes 24 B per pair (200 MB at the bound), an FRF 48 B; the evaluation
+runs in blocks of bounded memory, at about 0.6 µs of CPU per pair on the project's 2-core machine (5 s at the
+bound)."""
 
 MIN_DAMPING_RATIO = 1e-3
 """Floor on the damping ratio of every mode before a response is integrated. Below 0.1 % of critical the
@@ -97,20 +120,30 @@ def _kind(value: object) -> str:
     return type(value).__name__
 
 
+_NOT_NUMBERS = (bool, np.bool_, str, bytes, bytearray, memoryview, complex, np.complexfloating, dict)
+
+
 def real_array(name: str, values: ArrayLike, unit: str, *, allow_empty: bool = False) -> NDArray[np.float64]:
     """``values`` as a float array of real numbers, or ``TypeError`` naming ``name``.
 
-    Refuses ``None``, bools, strings, bytes, complex numbers, objects and
-    ragged sequences (``TypeError``) and empty arrays (``ValueError``, unless
-    ``allow_empty``). The values are not checked for finiteness here.
+    Refuses ``None``, bools, strings, bytes and other buffers (``memoryview``,
+    ``bytearray``), complex numbers, ``Decimal`` and other objects, masked
+    arrays (their mask would be ignored) and ragged sequences (``TypeError``),
+    and empty arrays (``ValueError``, unless ``allow_empty``). The values are
+    not checked for finiteness here.
     """
     if isinstance(values, numbers.Real) and not isinstance(values, (bool, np.bool_)):
         try:
             return np.asarray(float(values))
         except OverflowError:
             raise ValueError(f"{name} = {show(values)} {unit} is too large for a float") from None
-    if values is None or isinstance(values, (bool, np.bool_, str, bytes, complex, np.complexfloating, dict)):
+    if values is None or isinstance(values, _NOT_NUMBERS):
         raise TypeError(f"{name} must be a real number or an array of real numbers in {unit}, got {show(values)}")
+    if isinstance(values, np.ma.MaskedArray):
+        raise TypeError(
+            f"{name} must not be a masked array (its mask would be ignored); pass values.compressed() or "
+            f"values.filled(...), got {show(values)}"
+        )
     try:
         arr = np.asarray(values)
     except (TypeError, ValueError, OverflowError):
@@ -210,6 +243,23 @@ def frequency_grid(name: str, f_hz: ArrayLike) -> NDArray[np.float64]:
         i = int(np.flatnonzero(np.diff(f) <= 0)[0])
         raise ValueError(f"{name} must be strictly ascending, got {f[i]:.6g} Hz followed by {f[i + 1]:.6g} Hz")
     return f
+
+
+def flag(name: str, value: object) -> bool:
+    """A bool (``True``/``False`` or ``numpy.bool_``), or ``TypeError`` naming ``name`` (``"no"`` is not a flag)."""
+    if not isinstance(value, (bool, np.bool_)):
+        raise TypeError(f"{name} must be True or False, got {_kind(value)} {show(value)}")
+    return bool(value)
+
+
+def evaluations(n_speeds: int, n_nodes: int, what: str) -> None:
+    """``ValueError`` before allocating if ``n_speeds × n_nodes`` exceeds :data:`MAX_EVALUATIONS`."""
+    if n_speeds * n_nodes > MAX_EVALUATIONS:
+        raise ValueError(
+            f"{what} at {n_speeds} speeds on {n_nodes} frequency nodes is {n_speeds * n_nodes:.3g} evaluations, more "
+            f"than the {MAX_EVALUATIONS:.3g} one call may use (memory budget {MEMORY_BUDGET_BYTES / 2**30:g} GiB); "
+            "use fewer speeds per call"
+        )
 
 
 def whole_number(name: str, value: object, limits: tuple[int, int]) -> int:

@@ -1,12 +1,16 @@
 """Command line: ``python -m railride {comfort,modes,filtering,reproduce} …``.
 
 A user mistake (bad number, unknown track, bad vehicle file: any ``ValueError``
-or ``TypeError`` of the library) prints one line, ``railride: error: …``, and
-exits with status 2; no traceback. ``--json`` output is always valid JSON
-(:func:`_dumps` refuses NaN and infinity). Output to a closed pipe
-(``… | head``) ends quietly with status 141 (128 + SIGPIPE, as a C tool would).
-An unexpected internal failure prints one line ``railride: internal error: …``
-and exits with status 1.
+or ``TypeError`` of the library) and a failure of the outside world (a folder
+that cannot be written, a full disk, a read-only file system, a closed standard
+output, a vehicle file whose read fails: any ``OSError``) print one line,
+``railride: error: …`` naming the path and the system's reason, and exit with
+status 2; no traceback. ``--json`` output is always valid JSON (:func:`_dumps`
+refuses NaN and infinity). Output to a closed pipe (``… | head``) ends quietly
+with status 141 (128 + SIGPIPE, as a C tool would). Only an unexpected internal
+failure (a bug) prints one line ``railride: internal error: …`` and exits with
+status 1. With standard error closed (``2>&-``) the line cannot be printed; the
+status is the same.
 """
 
 from __future__ import annotations
@@ -39,6 +43,26 @@ def _one_line(message: str) -> str:
     return short(" ".join(str(message).split()), MESSAGE_LIMIT)
 
 
+def _say(line: str) -> None:
+    """One line on standard error, if there is one to write to (``2>&-`` closes it)."""
+    try:
+        sys.stderr.write(line + "\n")
+        sys.stderr.flush()
+    except (AttributeError, OSError, ValueError):
+        pass
+
+
+class _OutputError(Exception):
+    """Standard output cannot be written (closed, full disk, an I/O error): an outside-world failure."""
+
+
+def _os_reason(exc: OSError) -> str:
+    """``path: reason`` of an ``OSError`` (the path once, the system's reason in words)."""
+    reason = exc.strerror or str(exc)
+    paths = [str(p) for p in (exc.filename, exc.filename2) if p is not None and str(p) not in reason]
+    return ": ".join([*paths, reason]) if paths else reason
+
+
 class _Parser(argparse.ArgumentParser):
     def error(self, message: str) -> NoReturn:
         self.exit(EXIT_USAGE, f"railride: error: {_one_line(message)}\n")
@@ -60,7 +84,7 @@ def _vehicle(path: str | None) -> Vehicle:
 
 
 def _cmd_comfort(args: argparse.Namespace) -> str:
-    if args.method != "gaussian" or args.index != "nmv" or args.seed is not None:
+    if args.method != "gaussian" or args.index != "nmv" or args.seed is not None or args.sections is not None:
         return _cmd_comfort_beyond(args)
     vehicle = _vehicle(args.vehicle)
     ci = comfort_index(vehicle, args.speed, args.track)
@@ -80,6 +104,14 @@ def _cmd_comfort(args: argparse.Namespace) -> str:
     return "\n".join(lines)
 
 
+def _sections(text: str) -> list[float]:
+    """``--sections 0.5,1,1.5``: relative amplitudes of the track sections (checked by the library)."""
+    try:
+        return [float(x) for x in text.split(",")]
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not a comma-separated list of numbers: {short(text, 60)!r}") from None
+
+
 def _cmd_comfort_beyond(args: argparse.Namespace) -> str:
     """``--method standard`` (EN 12299 time-domain method) and ``--index sperling`` (W_z)."""
     from railride.sperling import sperling_index
@@ -89,31 +121,43 @@ def _cmd_comfort_beyond(args: argparse.Namespace) -> str:
         raise ValueError("--index sperling is computed from the PSD; it takes no --method")
     if args.seed is not None and args.method != "standard":
         raise ValueError("--seed applies to --method standard only")
+    if args.sections is not None and args.method != "standard":
+        raise ValueError("--sections applies to --method standard only")
     vehicle = _vehicle(args.vehicle)
+    spread: dict[str, float] = {}
     if args.index == "sperling":
         wz = sperling_index(vehicle, args.speed, args.track)
         values, label = wz.as_dict(), "W_z"
         extra = {"band_hz": list(wz.band_hz)}
         title = f"Sperling's W_z at {args.speed:g} km/h, {args.track}-quality track (vertical)"
     else:
-        res = standard_comfort_index(vehicle, args.speed, args.track, seed=0 if args.seed is None else args.seed)
+        res = standard_comfort_index(
+            vehicle, args.speed, args.track, seed=0 if args.seed is None else args.seed, sections=args.sections
+        )
         values, label = res.as_dict(), "N_MV"
+        spread = res.spread_dict()
         extra = {
             "method": "standard",
             "seed": res.seed,
             "duration_s": res.duration_s,
+            "N_MV_sd": spread,
             "weighted_rms": dict(zip(POINTS, res.rms[0].tolist(), strict=True)),
             "spectral_sigma_same_band": dict(zip(POINTS, res.sigma.tolist(), strict=True)),
+            "p95_over_sigma": dict(zip(POINTS, res.p95_over_sigma[0].tolist(), strict=True)),
             "band_hz": list(res.band_hz),
+            "synthesis_s": res.synthesis_s,
+            "sections": None if res.sections is None else list(res.sections),
         }
+        track = "stationary" if res.sections is None else f"{len(res.sections)} sections"
         title = (
-            f"N_MV by the EN 12299 standard method (6 x P95 of 5-s rms, {res.duration_s:g} s, seed {res.seed}) "
-            f"at {args.speed:g} km/h, {args.track}-quality track"
+            f"N_MV by the EN 12299 standard method (6 x P95 of 5-s rms, {res.duration_s:g} s, seed {res.seed}, "
+            f"{track}) at {args.speed:g} km/h, {args.track}-quality track; +/-: the standard deviation of one "
+            "record's N_MV over track realisations"
         )
     if args.json:
         doc = {label: values, "speed_kmh": args.speed, "track": args.track, **extra, "vehicle": vehicle.as_dict()}
         return _dumps(doc)
-    lines = [title] + [f"  {k:3s} {v:6.3f}" for k, v in values.items()]
+    lines = [title] + [f"  {k:3s} {v:6.3f}" + (f" +/- {spread[k]:.3f}" if spread else "") for k, v in values.items()]
     return "\n".join(lines)
 
 
@@ -161,7 +205,7 @@ def _cmd_reproduce(args: argparse.Namespace) -> str:
     matplotlib.use("Agg")  # files only: no window, whatever the machine has
     from railride.reproduce import reproduce_all
 
-    written = reproduce_all(args.out, _vehicle(args.vehicle))
+    written = reproduce_all(args.out, _vehicle(args.vehicle), progress=None if sys.stderr is not None else False)
     if args.json:
         return _dumps({"out": args.out, "files": sorted(p.name for p in written)})
     return f"wrote {len(written)} files to {args.out}: figures fig01-fig13 (PNG, PDF, CSV), table01, table02, scorecard"
@@ -190,6 +234,13 @@ def _parser() -> _Parser:
         default="nmv",
         help="nmv: comfort index N_MV (default); sperling: Sperling's ride index W_z",
     )
+    p.add_argument(
+        "--sections",
+        type=_sections,
+        default=None,
+        metavar="A,B,...",
+        help="standard method on a non-stationary track: relative amplitudes of equal sections of the zone",
+    )
     p.set_defaults(run=_cmd_comfort)
 
     p = sub.add_parser("modes", parents=[common], help="natural frequencies and damping ratios")
@@ -207,8 +258,41 @@ def _parser() -> _Parser:
 
 
 def _write(text: str) -> None:
-    sys.stdout.write(text + "\n")
-    sys.stdout.flush()
+    try:
+        sys.stdout.write(text + "\n")
+        sys.stdout.flush()
+    except BrokenPipeError:
+        raise
+    except OSError as exc:
+        raise _OutputError(f"cannot write to standard output: {exc.strerror or exc}") from None
+
+
+def _reserve_standard_descriptors() -> None:
+    """Put /dev/null on a closed descriptor 1 or 2, so no file this run opens can take its number.
+
+    Python has already set ``sys.stdout`` / ``sys.stderr`` to ``None`` for a stream closed at start (that is
+    what :func:`main` checks); this only keeps an output file from becoming "standard error" for a C library.
+    """
+    for fd in (1, 2):
+        try:
+            os.fstat(fd)
+        except OSError:
+            try:
+                null = os.open(os.devnull, os.O_RDWR)
+                if null != fd:
+                    os.dup2(null, fd)
+                    os.close(null)
+            except OSError:
+                pass
+
+
+def _quiet_stdout() -> None:
+    """Point stdout at /dev/null, so that the flush at exit of what could not be written stays quiet."""
+    try:
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+    except (AttributeError, OSError, ValueError):
+        pass
 
 
 def main(argv: Sequence[str] | None = None) -> int:
@@ -230,8 +314,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     ------
     SystemExit
         With status 2, after printing one line ``railride: error: ...`` to stderr,
-        for a usage error or a value the library refuses (``ValueError`` or
-        ``TypeError``); with status 0 after ``--help``.
+        for a usage error, a value the library refuses (``ValueError`` or
+        ``TypeError``) or a failure of the outside world (``OSError``: the line
+        names the path and the system's reason; stdout closed or full); with
+        status 0 after ``--help``.
 
     Examples
     --------
@@ -247,20 +333,27 @@ def main(argv: Sequence[str] | None = None) -> int:
       547.2, 273.6
     0
     """
+    _reserve_standard_descriptors()
     parser = _parser()
     try:
         args = parser.parse_args(argv)
+        if sys.stdout is None:  # started with stdout closed (>&-): refuse before doing any work
+            raise _OutputError("cannot write to standard output: it is closed")
         text = args.run(args)
         _write(text)
     except BrokenPipeError:
         # the reader closed the pipe: nothing more to say; point stdout at devnull so the flush at exit is quiet
-        devnull = os.open(os.devnull, os.O_WRONLY)
-        os.dup2(devnull, sys.stdout.fileno())
+        _quiet_stdout()
         return EXIT_PIPE
+    except _OutputError as exc:
+        _quiet_stdout()
+        parser.error(str(exc))
     except (ValueError, TypeError) as exc:
         parser.error(str(exc))
+    except OSError as exc:  # the outside world: a path that cannot be written, a full disk, a read-only system
+        parser.error(_os_reason(exc))
     except Exception as exc:  # a bug, not a user mistake: still one line, never a traceback
-        sys.stderr.write(f"railride: internal error: {_one_line(f'{type(exc).__name__}: {exc}')}\n")
+        _say(f"railride: internal error: {_one_line(f'{type(exc).__name__}: {exc}')}")
         return 1
     return 0
 

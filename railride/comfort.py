@@ -21,10 +21,11 @@ from railride.response import (
     DEFAULT_STEP_HZ,
     POINTS,
     PointTransfer,
-    _integrate,
-    _resonances,
+    acceleration_psd,
     band_integrals,
+    band_weights,
     check_damped,
+    modal_resonances,
     resolved_transfer,
     resolving_grid,
 )
@@ -35,7 +36,9 @@ from railride.weighting import EN12299_WB, WeightingConstants, weighting_gain
 __all__ = [
     "DEFAULT_BANDS_HZ",
     "MAX_DF_HZ",
+    "checked_step",
     "comfort_grid",
+    "index_on_grid",
     "ComfortIndex",
     "comfort_index",
     "COMFORT_SCALE",
@@ -64,13 +67,45 @@ def _checked_bands(bands_hz: object) -> dict[str, tuple[float, float]]:
     return out
 
 
-def _step(df_hz: object) -> float:
+def checked_step(df_hz: object) -> float:
+    """The grid spacing ``df_hz`` [Hz] of every integrating path, within :data:`~railride._checks.STEP_RANGE_HZ`.
+
+    One rule for N_MVZ, Sperling's W_z and the standard method's sigma: at most
+    :data:`MAX_DF_HZ` (coarser grids miss the resonance peaks), at least 1e-4 Hz
+    (the node budget, :data:`~railride._checks.MAX_NODES`).
+
+    Parameters
+    ----------
+    df_hz : float
+        Largest spacing of the starting grid [Hz].
+
+    Returns
+    -------
+    float
+
+    Raises
+    ------
+    TypeError
+        If ``df_hz`` is not one real number.
+    ValueError
+        If it is not finite, or outside 1e-4–0.1 Hz.
+
+    Examples
+    --------
+    >>> checked_step(0.04)
+    0.04
+    >>> checked_step(1e-12)
+    Traceback (most recent call last):
+    ...
+    ValueError: df_hz must be at least 0.0001 Hz (finer grids exceed the node budget of one call), got 1e-12
+    """
     step = positive_scalar("df_hz", df_hz, "Hz")
     if step > MAX_DF_HZ:
         raise ValueError(f"df_hz must be at most {MAX_DF_HZ} Hz to resolve the response, got {step!r}")
     if step < _checks.STEP_RANGE_HZ[0]:
         raise ValueError(
-            f"df_hz must be at least {_checks.STEP_RANGE_HZ[0]:g} Hz (a grid of millions of nodes), got {step!r}"
+            f"df_hz must be at least {_checks.STEP_RANGE_HZ[0]:g} Hz (finer grids exceed the node budget of one "
+            f"call), got {step!r}"
         )
     return step
 
@@ -129,7 +164,7 @@ def comfort_grid(
     >>> comfort_grid(vehicle=light).size > f.size  # refined around its sharp bounce and pitch resonances
     True
     """
-    step = _step(df_hz)
+    step = checked_step(df_hz)
     edges = sorted({e for lo, hi in _checked_bands(bands_hz).values() for e in (lo, hi)})
     if vehicle is None:
         if speed_kmh is not None:
@@ -137,7 +172,7 @@ def comfort_grid(
         return resolving_grid(edges, step)
     vehicle = checked_vehicle("vehicle", vehicle)
     if speed_kmh is None:
-        resonances = _resonances(vehicle)
+        resonances = modal_resonances(vehicle)
         check_damped(resonances)
         return resolving_grid(edges, step, resonances)
     bands = _checked_bands(bands_hz)
@@ -276,7 +311,7 @@ def comfort_index(
             model,
             [bands_hz[k] for k in POINTS],
             speeds,
-            _step(df_hz),
+            checked_step(df_hz),
             lambda f: weighting_gain(f, "ab", weighting) ** 2,
             "the comfort index",
             track,
@@ -303,7 +338,7 @@ def comfort_index(
     return _result(speeds, track, mean_square)
 
 
-def _index_on_grid(
+def index_on_grid(
     transfer: PointTransfer,
     speed_kmh: ArrayLike,
     track: str = "low",
@@ -314,23 +349,49 @@ def _index_on_grid(
 
     Only for studies of that accuracy (the grid-convergence table of the book evaluates deliberately coarse
     grids); the inputs are validated and the result is finite, but whether the grid resolves the response is
-    exactly what such a study measures, so it is not checked here.
+    exactly what such a study measures, so it is not checked here. Use :func:`comfort_index` for a result.
+
+    Parameters
+    ----------
+    transfer : PointTransfer
+        Solved on a grid that has every band edge as a node.
+    speed_kmh : float or array
+        Running speed(s) [km/h].
+    track : {"low", "high"}
+        Track quality (eq. 2).
+    bands_hz : dict
+        Band per point [Hz].
+    weighting : WeightingConstants
+        Constants of ``W_ab``.
+
+    Returns
+    -------
+    ComfortIndex
+
+    Raises
+    ------
+    TypeError
+        If ``transfer`` is not a PointTransfer or ``weighting`` not a WeightingConstants.
+
+    Examples
+    --------
+    >>> import railride as rr
+    >>> coarse = rr.point_transfer(rr.PAPER_VEHICLE, rr.comfort_grid(df_hz=0.1))
+    >>> round(index_on_grid(coarse, 250.0).C, 2)  # on a 0.1 Hz grid, unchecked
+    1.92
     """
     if not isinstance(transfer, PointTransfer):
         raise TypeError(f"transfer must be a PointTransfer, got {type(transfer).__name__}")
+    if not isinstance(weighting, WeightingConstants):
+        raise TypeError(f"weighting must be a WeightingConstants, got {type(weighting).__name__}")
     bands = _checked_bands(bands_hz)
     speeds = _checks.speed_kmh(speed_kmh)
     f = transfer.f_hz
-    out, _ = _integrate(
-        transfer,
-        speeds,
-        track_coefficient(track),
-        [bands[k] for k in POINTS],
-        weighting_gain(f, "ab", weighting) ** 2,
-        every_other=False,
-    )
+    weights = np.stack([band_weights(f, *bands[k]) for k in POINTS]) * weighting_gain(f, "ab", weighting) ** 2
+    psd = acceleration_psd(transfer, speeds, track)  # (..., 3, n_f)
+    out = np.einsum("...kf,kf->...k", psd, weights) / np.pi
     _checks.finite_result("the comfort index", out, lambda: f"speed_kmh = {_checks.show(speed_kmh)}")
-    return _result(speeds, track, out.reshape(speeds.shape + (3,)))
+    return _result(speeds, track, out)
 
 
 def _result(speeds: NDArray[np.float64], track: str, mean_square: NDArray[np.float64]) -> ComfortIndex:

@@ -22,6 +22,7 @@ from numpy.typing import ArrayLike, NDArray
 
 import railride as rr
 from railride._checks import positive_array
+from railride.response import accepted_vehicle
 
 __all__ = ["PsdMap", "psd_map", "FilteringLines", "filtering_lines", "ComfortBendingMap", "comfort_bending_map"]
 
@@ -81,9 +82,11 @@ def psd_map(
 
     Raises
     ------
+    TypeError
+        For a model that is neither a Vehicle nor a PointTransfer, or axes that are not real numbers.
     ValueError
         For an axis that is not ascending and positive, a missing or superfluous
-        ``f_hz``, or an unknown track.
+        ``f_hz``, an unknown track, or a vehicle the comfort index refuses (an undamped mode).
 
     Examples
     --------
@@ -97,12 +100,12 @@ def psd_map(
     if isinstance(model, rr.Vehicle):
         if f_hz is None:
             raise ValueError("f_hz is required when model is a Vehicle")
-        model = rr.point_transfer(model, _axis("f_hz", f_hz, "Hz"))
+        model = rr.point_transfer(accepted_vehicle(model), _axis("f_hz", f_hz, "Hz"))
     elif isinstance(model, rr.PointTransfer):
         if f_hz is not None:
             raise ValueError("f_hz must be omitted with a PointTransfer (its grid is used)")
     else:
-        raise ValueError(f"model must be a Vehicle or a PointTransfer, got {type(model).__name__}")
+        raise TypeError(f"model must be a Vehicle or a PointTransfer, got {type(model).__name__}")
     psd = np.moveaxis(rr.acceleration_psd(model, speeds, track), 1, 0)
     return PsdMap(speeds, model.f_hz, psd, track)
 
@@ -242,7 +245,8 @@ def comfort_bending_map(
 ) -> ComfortBendingMap:
     """N_MVZ at C, B1, B2 for every speed and bending frequency (Fig. 13 as one surface).
 
-    One transfer per bending frequency on :func:`railride.comfort_grid`, reused for every speed.
+    Each bending frequency is another vehicle, solved by :func:`railride.comfort_index` on a grid built and
+    verified for it (one transfer per bending frequency, reused for every speed).
 
     Parameters
     ----------
@@ -261,8 +265,11 @@ def comfort_bending_map(
 
     Raises
     ------
+    TypeError
+        If ``vehicle`` is not a Vehicle, or an axis is not real numbers.
     ValueError
-        For an axis that is not ascending and positive, or an unknown track.
+        For an axis that is not ascending and positive, an unknown track, or a vehicle (at one of the bending
+        frequencies) the comfort index refuses.
 
     Examples
     --------
@@ -272,13 +279,11 @@ def comfort_bending_map(
     >>> m.n_mv.shape
     (3, 2, 2)
     """
-    if not isinstance(vehicle, rr.Vehicle):
-        raise ValueError(f"vehicle must be a Vehicle, got {type(vehicle).__name__}")
+    vehicle = accepted_vehicle(vehicle)  # the vehicle first: refused in the words of every other path
     speeds = _axis("speed_kmh", speed_kmh, "km/h")
     fb = _axis("bending_hz", bending_hz, "Hz")
-    grid = rr.comfort_grid()
     out = np.empty((3, fb.size, speeds.size))
     for i, f in enumerate(fb):
-        ci = rr.comfort_index(rr.point_transfer(vehicle.with_bending_frequency(float(f)), grid), speeds, track)
+        ci = rr.comfort_index(vehicle.with_bending_frequency(float(f)), speeds, track)
         out[:, i] = [getattr(ci, k) for k in rr.POINTS]
     return ComfortBendingMap(speeds, fb, out, track)

@@ -7,17 +7,52 @@ apart, and writes ``figNN.png``, ``figNN.pdf`` and the data behind it,
 ``figNN.csv``; Tables 1 and 2 and the reproduction scorecard go to ``table01``,
 ``table02`` and ``scorecard`` as CSV and Markdown. CSV files are byte-identical
 from one run to the next.
+
+Nothing is left half-written: every file is written into a new folder beside
+the target (``.DIR.tmp-…``, in the same file system) and moved into place only
+once every file is complete; on any failure (a refused vehicle, a full disk, an
+interrupt) that folder is removed and the target is as it was. A target that
+does not exist becomes the new folder in one rename. A target folder that exists
+keeps its other files: each file of the export replaces the one of the same name
+(one atomic rename per file, all of them after every file is complete).
 """
 
 from __future__ import annotations
 
+import errno
+import io
+import os
+import secrets
+import shutil
+import stat
 import sys
 from collections.abc import Callable
 from pathlib import Path
 
+from railride._checks import flag
 from railride.vehicle import PAPER_VEHICLE, Vehicle, checked_vehicle
 
-__all__ = ["reproduce_all"]
+__all__ = ["OUTPUT_NAMES", "reproduce_all"]
+
+
+def _names() -> list[str]:
+    from railride.figures import PAPER_FIGURES
+
+    figures = [f"{key}.{ext}" for key in PAPER_FIGURES for ext in ("png", "pdf", "csv")]
+    return figures + [f"{table}.{ext}" for table in ("table01", "table02", "scorecard") for ext in ("csv", "md")]
+
+
+OUTPUT_NAMES: tuple[str, ...] = tuple(_names())
+"""The files :func:`reproduce_all` writes, in order: ``figNN.png/.pdf/.csv`` for every paper figure, then the
+tables ``table01``, ``table02`` and ``scorecard`` as ``.csv`` and ``.md``."""
+
+
+def _file(path: Path, write: Callable[[Path], object]) -> None:
+    """``write(path)``, with the path named by any ``OSError`` (a failed write or close names no file itself)."""
+    try:
+        write(path)
+    except OSError as exc:
+        raise OSError(exc.errno, exc.strerror or str(exc), str(path)) from None
 
 
 def _writers(vehicle: Vehicle) -> list[Callable[[Path], list[Path]]]:
@@ -35,14 +70,19 @@ def _writers(vehicle: Vehicle) -> list[Callable[[Path], list[Path]]]:
         item = PAPER_FIGURES[key]
 
         def write(out: Path) -> list[Path]:
+            # drawn into memory first: a failing disk then fails in our write (an OSError naming the file),
+            # not inside a backend that may hide it
+            png, pdf = io.BytesIO(), io.BytesIO()
             with house_style():
                 data = item.data(vehicle)
                 fig = item.plot(data)
-                paths = [out / f"{key}.png", out / f"{key}.pdf", out / f"{key}.csv"]
-                fig.savefig(paths[0], dpi=150, metadata={"Software": None})
-                fig.savefig(paths[1], metadata={"CreationDate": None, "Producer": None, "Creator": None})
+                fig.savefig(png, format="png", dpi=150, metadata={"Software": None})
+                fig.savefig(pdf, format="pdf", metadata={"CreationDate": None, "Producer": None, "Creator": None})
                 plt.close(fig)
-            write_csv(data.columns(), paths[2])
+            paths = [out / f"{key}.png", out / f"{key}.pdf", out / f"{key}.csv"]
+            _file(paths[0], lambda p: p.write_bytes(png.getvalue()))
+            _file(paths[1], lambda p: p.write_bytes(pdf.getvalue()))
+            _file(paths[2], lambda p: write_csv(data.columns(), p))
             return paths
 
         return write
@@ -51,8 +91,8 @@ def _writers(vehicle: Vehicle) -> list[Callable[[Path], list[Path]]]:
         def write(out: Path) -> list[Path]:
             cols = columns()
             paths = [out / f"{name}.csv", out / f"{name}.md"]
-            write_csv(cols, paths[0])
-            paths[1].write_text(markdown_table(cols), encoding="utf-8")
+            _file(paths[0], lambda p: write_csv(cols, p))
+            _file(paths[1], lambda p: p.write_text(markdown_table(cols), encoding="utf-8"))
             return paths
 
         return write
@@ -64,13 +104,84 @@ def _writers(vehicle: Vehicle) -> list[Callable[[Path], list[Path]]]:
     ]
 
 
+def _kind(path: Path, *, follow: bool = True) -> str | None:
+    """``"folder"``, ``"file"``, ``"other"`` (a device, FIFO, …) or ``None`` (absent); ``OSError`` if unreachable.
+
+    Without ``follow`` a symbolic link is ``"file"`` (a rename replaces the link itself)."""
+    try:
+        info = path.stat() if follow else path.lstat()
+    except FileNotFoundError:
+        return None
+    except OSError as exc:
+        raise OSError(exc.errno, f"cannot reach {path}: {exc.strerror}", str(path)) from None
+    if stat.S_ISDIR(info.st_mode):
+        return "folder"
+    return "file" if stat.S_ISREG(info.st_mode) or stat.S_ISLNK(info.st_mode) else "other"
+
+
+def _target(out_dir: object) -> Path:
+    """The output folder, checked before anything is computed (``TypeError`` / ``ValueError`` / ``OSError``)."""
+    if not isinstance(out_dir, (str, os.PathLike)):
+        raise TypeError(f"out_dir must be a path (str or Path), got {type(out_dir).__name__}")
+    if isinstance(out_dir, str) and not out_dir.strip():
+        raise ValueError("output folder must not be empty (an empty name would write into the current folder)")
+    out = Path(out_dir)
+    kind = _kind(out)
+    if kind not in (None, "folder"):
+        raise ValueError(f"output folder {out} exists and is not a folder")
+    if kind is None and _kind(out.parent) != "folder":
+        raise ValueError(f"cannot create output folder {out}: its parent {out.parent} does not exist")
+    if kind == "folder":
+        for name in OUTPUT_NAMES:
+            if _kind(out / name, follow=False) == "folder":
+                raise ValueError(f"output folder {out}: {name} exists and is a folder, so it cannot be replaced")
+    return out
+
+
+def _temporary_folder(out: Path) -> Path:
+    """A new, empty folder beside ``out`` (same file system, so the final rename is atomic)."""
+    for _ in range(100):
+        tmp = out.parent / f".{out.name}.tmp-{secrets.token_hex(4)}"
+        try:
+            tmp.mkdir()  # mode 0777 less the umask, as the folder would have had
+            return tmp
+        except FileExistsError:
+            continue
+        except OSError as exc:
+            raise OSError(exc.errno, f"cannot create a folder in {out.parent}: {exc.strerror}", str(out)) from None
+    raise OSError(errno.EEXIST, f"cannot create a temporary folder in {out.parent}", str(out))
+
+
+def _move_into_place(tmp: Path, out: Path) -> None:
+    if not out.exists():
+        try:
+            os.rename(tmp, out)
+            return
+        except FileExistsError:  # created meanwhile: replace file by file below
+            pass
+        except OSError as exc:
+            raise OSError(exc.errno, f"cannot move the files into {out}: {exc.strerror}", str(out)) from None
+    _target(out)  # still a folder whose entries of our names are regular files
+    for name in OUTPUT_NAMES:
+        try:
+            os.replace(tmp / name, out / name)
+        except OSError as exc:
+            raise OSError(exc.errno, f"cannot replace {out / name}: {exc.strerror}", str(out / name)) from None
+    tmp.rmdir()
+
+
 def reproduce_all(out_dir: str | Path, vehicle: Vehicle = PAPER_VEHICLE, *, progress: bool | None = None) -> list[Path]:
     """Write every reproduced figure (PNG, PDF, CSV) and table (CSV, Markdown) of the paper into ``out_dir``.
+
+    All or nothing: the files are written into a new folder beside ``out_dir`` and moved into it only when
+    every one of them is complete; on any failure nothing in ``out_dir`` has changed and the temporary folder
+    is removed (see the module docstring for a folder that already exists).
 
     Parameters
     ----------
     out_dir : str or Path
-        Output folder; created if missing (its parent must exist).
+        Output folder; created if missing (its parent must exist). If it exists, the files of
+        :data:`OUTPUT_NAMES` in it are replaced and every other file is left alone.
     vehicle : Vehicle
         The vehicle to compute for. For a vehicle other than Table 1 the
         scorecard's verdict column says that the paper's values do not apply.
@@ -80,14 +191,21 @@ def reproduce_all(out_dir: str | Path, vehicle: Vehicle = PAPER_VEHICLE, *, prog
     Returns
     -------
     list of Path
-        The files written, in order.
+        The files written (in ``out_dir``), in order.
 
     Raises
     ------
     ValueError
-        If ``out_dir`` exists and is not a folder, or its parent does not exist.
+        If ``out_dir`` is empty, exists and is not a folder, holds one of :data:`OUTPUT_NAMES` as a folder,
+        or its parent does not exist; or if the vehicle is refused
+        (:func:`railride.response.accepted_vehicle`).
     TypeError
-        If ``vehicle`` is not a :class:`~railride.Vehicle`.
+        If ``vehicle`` is not a :class:`~railride.Vehicle`, ``out_dir`` not a path or ``progress`` not a bool.
+    OSError
+        If the outside world fails: the folder cannot be created or written (permission, a read-only file
+        system, a full disk); the message names the path and the system's reason.
+    RuntimeError
+        If the files written are not :data:`OUTPUT_NAMES` (a bug).
 
     Examples
     --------
@@ -100,15 +218,29 @@ def reproduce_all(out_dir: str | Path, vehicle: Vehicle = PAPER_VEHICLE, *, prog
     """
     from tqdm import tqdm
 
-    checked_vehicle("vehicle", vehicle)
-    out = Path(out_dir)
-    if out.exists() and not out.is_dir():
-        raise ValueError(f"output folder {out} exists and is not a folder")
-    if not out.parent.is_dir():
-        raise ValueError(f"cannot create output folder {out}: its parent {out.parent} does not exist")
-    out.mkdir(exist_ok=True)
-    show = sys.stderr.isatty() if progress is None else progress
-    written: list[Path] = []
-    for write in tqdm(_writers(vehicle), desc="reproducing", unit="item", disable=not show, file=sys.stderr):
-        written += write(out)
-    return written
+    from railride.response import accepted_vehicle
+
+    accepted_vehicle(checked_vehicle("vehicle", vehicle))  # refused at once, in the words of every other path
+    out = _target(out_dir)
+    if progress is None:
+        show = sys.stderr is not None and sys.stderr.isatty()
+    else:
+        show = flag("progress", progress) and sys.stderr is not None
+    tmp = _temporary_folder(out)
+    try:
+        written: list[str] = []
+        for write in tqdm(_writers(vehicle), desc="reproducing", unit="item", disable=not show, file=sys.stderr):
+            try:
+                written += [p.name for p in write(tmp)]
+            except OSError as exc:
+                name = Path(exc.filename).name if exc.filename is not None else ""
+                where = out / name if name else out
+                raise OSError(
+                    exc.errno, f"cannot write {where} (into {tmp}): {exc.strerror or exc}", str(where)
+                ) from None
+        if written != list(OUTPUT_NAMES):  # a bug, not the outside world
+            raise RuntimeError(f"reproduce wrote {written}, not the files of OUTPUT_NAMES")
+        _move_into_place(tmp, out)
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+    return [out / name for name in OUTPUT_NAMES]

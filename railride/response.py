@@ -37,6 +37,10 @@ __all__ = [
     "rms_acceleration",
     "resolving_grid",
     "resolved_transfer",
+    "modal_resonances",
+    "accepted_vehicle",
+    "check_damped",
+    "grid_problem",
     "DEFAULT_STEP_HZ",
     "HALVING_TOLERANCE",
     "POSTERIORI_TOLERANCE",
@@ -68,13 +72,18 @@ instead (resonances and delay ripple resolved). Only the vehicle itself gets the
 MAX_REFINEMENTS = 4
 """Largest number of halvings of a vehicle's grid when the check asks for it."""
 
-MAX_NODES = 400_000
-"""Largest grid a vehicle is solved on (the 0.5–20 Hz band at 5e-5 Hz)."""
+MAX_NODES = _checks.MAX_NODES
+"""Largest grid a vehicle is solved on (:data:`railride._checks.MAX_NODES`: the memory budget and the time)."""
 
 DEFAULT_STEP_HZ = 0.04
 """Default (coarsest) spacing of an integration grid [Hz]: halving it changes N_MVZ of Table 1 by at most 0.01 %."""
 
 _CHUNK = 2**20  # speeds x frequencies evaluated at once: bounds the memory of a sweep (~50 MB)
+
+
+def _blocks(n_speeds: int, n_nodes: int) -> range:
+    """Starts of the blocks of speeds evaluated at once (at most :data:`_CHUNK` speed-node pairs each)."""
+    return range(0, n_speeds, max(1, _CHUNK // max(n_nodes, 1)))
 
 
 @dataclass(frozen=True)
@@ -223,11 +232,18 @@ class PointTransfer:
                [2.152, 1.374],
                [2.689, 1.333]])
         """
-        slowness = (self.omega / speed_ms(speed_kmh)[..., None])[..., None, :]  # (..., 1, n_f) rad/m
-        a = np.exp(1j * self.a_c * slowness)
-        b = np.exp(1j * self.a_b * slowness)
+        v = speed_ms(speed_kmh)
+        _checks.evaluations(v.size, self.f_hz.size, "the frequency response")
+        flat = v.reshape(-1)
+        out = np.empty((flat.size, 3, self.f_hz.size), dtype=complex)
         h1, h2, h3, h4 = (self.h[:, j] for j in range(4))
-        return a * (h1 * b + h2 * b.conj()) + a.conj() * (h3 * b + h4 * b.conj())
+        for start in _blocks(flat.size, self.f_hz.size):
+            part = flat[start : start + max(1, _CHUNK // self.f_hz.size)]
+            slowness = (self.omega / part[:, None])[:, None, :]  # (block, 1, n_f) rad/m
+            a = np.exp(1j * self.a_c * slowness)
+            b = np.exp(1j * self.a_b * slowness)
+            out[start : start + part.size] = a * (h1 * b + h2 * b.conj()) + a.conj() * (h3 * b + h4 * b.conj())
+        return out.reshape(v.shape + (3, self.f_hz.size))
 
     def acceleration_frf(self, speed_kmh: ArrayLike) -> NDArray[np.complex128]:
         """Acceleration response of C, B1, B2 per unit track level, ``−omega² H_k(omega, V)``.
@@ -258,10 +274,77 @@ class PointTransfer:
         return -(self.omega**2) * self.frf(speed_kmh)
 
 
-def _resonances(vehicle: Vehicle) -> tuple[tuple[str, float, float], ...]:
+def modal_resonances(vehicle: Vehicle) -> tuple[tuple[str, float, float], ...]:
+    """The vehicle's modes as ``(name, frequency_hz, damping_ratio)``: what every grid is built to resolve.
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+
+    Returns
+    -------
+    tuple of (str, float, float)
+        One entry per mode of :func:`railride.modes`, in its order.
+
+    Raises
+    ------
+    TypeError
+        If ``vehicle`` is not a Vehicle.
+
+    Examples
+    --------
+    >>> import railride as rr
+    >>> name, f_hz, zeta = modal_resonances(rr.PAPER_VEHICLE)[0]
+    >>> name, round(f_hz, 2)
+    ('carbody bounce', 1.17)
+    """
     from railride.modal import modes  # late: modal -> model -> vehicle, no cycle at import
 
-    return tuple((m.name, m.frequency_hz, m.damping_ratio) for m in modes(vehicle))
+    return tuple((m.name, m.frequency_hz, m.damping_ratio) for m in modes(checked_vehicle("vehicle", vehicle)))
+
+
+def accepted_vehicle(vehicle: object, name: str = "vehicle") -> Vehicle:
+    """``vehicle`` if every comfort path (N_MVZ, the standard method, Sperling, every figure) accepts it.
+
+    The one acceptance rule of the library for a vehicle whose response is
+    computed: it is a :class:`~railride.Vehicle` (``TypeError`` otherwise)
+    and every mode is damped above the floor (:func:`check_damped`,
+    ``ValueError`` with the same message on every path). What grid its
+    response is then integrated on is each path's business, by the one
+    mechanism :func:`resolved_transfer`.
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+    name : str
+        The argument's name, for the message.
+
+    Returns
+    -------
+    Vehicle
+        ``vehicle`` itself.
+
+    Raises
+    ------
+    TypeError
+        If ``vehicle`` is not a Vehicle.
+    ValueError
+        If a mode is damped below :data:`~railride._checks.MIN_DAMPING_RATIO`.
+
+    Examples
+    --------
+    >>> import railride as rr
+    >>> accepted_vehicle(rr.PAPER_VEHICLE) is rr.PAPER_VEHICLE
+    True
+    >>> undamped = rr.PAPER_VEHICLE.replace(secondary_vertical_damping=0.0, primary_vertical_damping=0.0)
+    >>> accepted_vehicle(undamped)  # doctest: +ELLIPSIS
+    Traceback (most recent call last):
+    ...
+    ValueError: mode 'carbody bounce' (1.173 Hz) is undamped (...): the comfort index is unbounded at its resonance
+    """
+    vehicle = checked_vehicle(name, vehicle)
+    check_damped(modal_resonances(vehicle))
+    return vehicle
 
 
 def point_transfer(vehicle: Vehicle, f_hz: ArrayLike) -> PointTransfer:
@@ -303,21 +386,46 @@ def point_transfer(vehicle: Vehicle, f_hz: ArrayLike) -> PointTransfer:
     """
     vehicle = checked_vehicle("vehicle", vehicle)
     f = frequency_grid("f_hz", f_hz)
-    return _solve(vehicle, f, _resonances(vehicle))
+    _node_count(f.size)
+    return _solve(vehicle, f, modal_resonances(vehicle))
+
+
+def _node_count(n: int, why: str = "", limit: int = _checks.MAX_NODES) -> None:
+    """``ValueError`` before anything is allocated if a grid of ``n`` nodes exceeds ``limit``."""
+    if n > limit:
+        raise ValueError(
+            f"a frequency grid of {n} nodes{why} is more than the {limit} this solve may use (memory budget "
+            f"{_checks.MEMORY_BUDGET_BYTES / 2**30:g} GiB, a few seconds): use a coarser df_hz or a higher lowest speed"
+        )
 
 
 def _solve(vehicle: Vehicle, f: NDArray[np.float64], resonances: tuple[tuple[str, float, float], ...]) -> PointTransfer:
+    """The transfer on ``f``, solved in blocks of :data:`~railride._checks.SOLVE_BLOCK` nodes (bounded memory)."""
     s = system_matrices(vehicle)
-    w = 2 * np.pi * f[:, None, None]
-    dyn = s.K - w**2 * s.M + 1j * w * s.C  # (n_f, 7, 7)
     d = 1 / np.sqrt(np.diag(s.M))  # mass normalisation: every entry in 1/s^2, so the condition number means something
-    scaled = d[:, None] * dyn * d
+    out = point_output_vectors(vehicle)
+    h = np.empty((3, 4, f.size), dtype=complex)
+    for start in range(0, f.size, _checks.SOLVE_BLOCK):
+        block = f[start : start + _checks.SOLVE_BLOCK]
+        h[:, :, start : start + block.size] = _solve_block(s, d, out, block, resonances)
+    _checks.finite_result("the transfer", h, "this vehicle and grid")
+    return PointTransfer(f_hz=f, h=h, a_c=vehicle.a_c, a_b=vehicle.a_b, resonances=resonances)
+
+
+def _solve_block(s, d, out, f, resonances) -> NDArray[np.complex128]:
+    """``c_k (K - w² M + i w C)⁻¹ (R + i w P)`` on one block of nodes, refused where it is ill-conditioned."""
+    w = 2 * np.pi * f[:, None, None]
+    scaled = d[:, None] * (s.K - w**2 * s.M + 1j * w * s.C) * d  # (n_f, 7, 7)
     with np.errstate(all="ignore"):
         try:
             inv = np.linalg.inv(scaled)
         except np.linalg.LinAlgError:
             inv = np.full_like(scaled, np.inf)
-        kappa = np.linalg.norm(scaled, axis=(1, 2)) * np.linalg.norm(inv, axis=(1, 2))
+
+        def frobenius(a: NDArray[np.complex128]) -> NDArray[np.float64]:
+            return np.sqrt(np.einsum("fij,fij->f", a.real, a.real) + np.einsum("fij,fij->f", a.imag, a.imag))
+
+        kappa = frobenius(scaled) * frobenius(inv)
     bad = ~np.isfinite(kappa) | (kappa > _checks.MAX_CONDITION_NUMBER)
     if np.any(bad):
         i = int(np.argmax(np.where(np.isfinite(kappa), kappa, np.inf)))
@@ -331,11 +439,9 @@ def _solve(vehicle: Vehicle, f: NDArray[np.float64], resonances: tuple[tuple[str
             f"the dynamic stiffness is ill-conditioned at {f[i]:.6g} Hz (condition number {kappa[i]:.1e} > "
             f"{_checks.MAX_CONDITION_NUMBER:.0e}): the solve would lose the digits the response needs; {why}"
         )
-    rhs = s.R + 1j * w * s.P  # (n_f, 7, 4)
-    q = np.linalg.solve(dyn, rhs)  # (n_f, 7, 4)
-    h = np.einsum("kd,fdj->kjf", point_output_vectors(vehicle), q)
-    _checks.finite_result("the transfer", h, "this vehicle and grid")
-    return PointTransfer(f_hz=f, h=h, a_c=vehicle.a_c, a_b=vehicle.a_b, resonances=resonances)
+    # (K - w² M + i w C)⁻¹ = D inv D with D = diag(d): the inverse the condition number needed serves the solve
+    q = (d[:, None] * inv * d) @ (s.R + 1j * w * s.P)  # (n_f, 7, 4)
+    return np.einsum("kd,fdj->kjf", out, q)
 
 
 def _transfer(model: object, what: str) -> PointTransfer:
@@ -387,10 +493,16 @@ def acceleration_psd(transfer: PointTransfer, speed_kmh: ArrayLike, track: str =
     transfer = _transfer(transfer, "acceleration_psd")
     a = track_coefficient(track)
     omega = transfer.omega
-    g = temporal_psd(omega, speed_ms(speed_kmh), a)  # (..., n_f)
-    psd = g[..., None, :] * omega**4 * np.abs(transfer.frf(speed_kmh)) ** 2
+    kmh = checked_speed_kmh(speed_kmh)
+    _checks.evaluations(kmh.size, omega.size, "the acceleration PSD")
+    flat = kmh.reshape(-1)
+    psd = np.empty((flat.size, 3, omega.size))
+    for start in _blocks(flat.size, omega.size):
+        part = flat[start : start + max(1, _CHUNK // omega.size)]
+        g = temporal_psd(omega, part * _checks.KMH, a)  # (block, n_f)
+        psd[start : start + part.size] = g[:, None, :] * omega**4 * np.abs(transfer.frf(part)) ** 2
     _checks.finite_result("the acceleration PSD", psd, lambda: f"speed_kmh = {_checks.show(speed_kmh)}")
-    return psd
+    return psd.reshape(kmh.shape + (3, omega.size))
 
 
 def band_weights(f_hz: NDArray[np.float64], lo_hz: float, hi_hz: float) -> NDArray[np.float64]:
@@ -432,6 +544,7 @@ def resolving_grid(
     df_hz: float,
     resonances: tuple[tuple[str, float, float], ...] = (),
     delay_period_hz: float | None = None,
+    max_nodes: int = _checks.MAX_NODES,
 ) -> NDArray[np.float64]:
     """A frequency grid with every edge a node, fine enough for every resonance and for the wheelset delays.
 
@@ -452,6 +565,8 @@ def resolving_grid(
         The modes to resolve (as in :attr:`PointTransfer.resonances`).
     delay_period_hz : float or None
         Ripple period of the wheelset delays at the lowest speed [Hz], or ``None``.
+    max_nodes : int
+        Largest grid accepted (default :data:`~railride._checks.MAX_NODES`).
 
     Returns
     -------
@@ -463,15 +578,20 @@ def resolving_grid(
     >>> f = resolving_grid([0.5, 2.0], 0.1, resonances=(("sharp", 1.0, 0.001),))
     >>> bool(f[0] == 0.5 and f[-1] == 2.0), bool(np.diff(f).min() <= 2 * 0.001 * 1.0 / 4)
     (True, True)
+
+    Raises
+    ------
+    ValueError
+        If the grid would have more than ``max_nodes`` nodes (counted before any is allocated).
     """
-    edges = np.unique(np.asarray(edges_hz, dtype=float))
+    edges = np.unique(_checks.frequency("edges_hz", edges_hz))
     step = df_hz
     if delay_period_hz is not None:
         step = min(step, delay_period_hz / _checks.STEPS_PER_DELAY_PERIOD)
-    pieces = [
-        np.linspace(lo, hi, int(np.ceil((hi - lo) / step - 1e-9)) + 1)
-        for lo, hi in zip(edges[:-1], edges[1:], strict=True)
-    ]
+    counts = [int(np.ceil((hi - lo) / step - 1e-9)) for lo, hi in zip(edges[:-1], edges[1:], strict=True)]
+    limit = f" (steps of {step:.3g} Hz over {edges[0]:g}–{edges[-1]:g} Hz)"
+    _node_count(sum(counts) + 1, limit, max_nodes)
+    pieces = [np.linspace(lo, hi, n + 1) for lo, hi, n in zip(edges[:-1], edges[1:], counts, strict=True)]
     base = np.unique(np.concatenate(pieces))
     sharp = [(fn, z * fn) for _, fn, z in resonances if z < 1]
     if not sharp:
@@ -481,26 +601,115 @@ def resolving_grid(
     for fn, gamma in sharp:
         dmin = np.where((lo <= fn) & (fn <= hi), 0.0, np.minimum(np.abs(lo - fn), np.abs(hi - fn)))
         need = np.minimum(need, np.maximum(2 * gamma / _checks.STEPS_PER_HALF_POWER_WIDTH, dmin / TAIL_GRADING))
-    parts = np.maximum(np.ceil((hi - lo) / need - 1e-9), 1).astype(int)
+    parts = np.maximum(np.ceil(np.minimum((hi - lo) / need, 2.0 * _checks.MAX_NODES) - 1e-9), 1).astype(int)
     if np.all(parts == 1):
         return base
+    _node_count(int(parts.sum()) + 1, " (refined for the resonances)", max_nodes)
     out = [base[:1]]
     for a, b, n in zip(lo, hi, parts, strict=True):
         out.append(np.linspace(a, b, n + 1)[1:] if n > 1 else np.array([b]))
     return np.concatenate(out)
 
 
-def check_damped(resonances: tuple[tuple[str, float, float], ...] | None, what: str = "the comfort index") -> None:
+def check_damped(resonances: tuple[tuple[str, float, float], ...] | None) -> None:
     """``ValueError`` unless every mode is damped above :data:`~railride._checks.MIN_DAMPING_RATIO`.
 
-    ``what`` names the result that an undamped mode makes unbounded, in the message.
+    The message is the same on every path (N_MVZ, the standard method, Sperling's W_z, every figure), so a
+    vehicle refused by one is refused by all in the same words.
+
+    Parameters
+    ----------
+    resonances : tuple of (name, frequency_hz, damping_ratio), or None
+        The modes (:func:`modal_resonances`); ``None`` (a transfer built by hand) checks nothing.
+
+    Raises
+    ------
+    ValueError
+        Naming the first mode damped below the floor.
+
+    Examples
+    --------
+    >>> check_damped((("sharp", 1.0, 0.01),))
+    >>> check_damped((("sharp", 1.0, 1e-4),))  # doctest: +ELLIPSIS
+    Traceback (most recent call last):
+    ...
+    ValueError: mode 'sharp' (1 Hz) is undamped (...): the comfort index is unbounded at its resonance
     """
     for name, fn, zeta in resonances or ():
         if zeta < _checks.MIN_DAMPING_RATIO:
             raise ValueError(
                 f"mode {name!r} ({fn:.4g} Hz) is undamped (damping ratio {zeta:.2g}, below the floor "
-                f"{_checks.MIN_DAMPING_RATIO:g}): {what} is unbounded at its resonance"
+                f"{_checks.MIN_DAMPING_RATIO:g}): the comfort index is unbounded at its resonance"
             )
+
+
+def grid_problem(
+    f_hz: NDArray[np.float64],
+    resonances: tuple[tuple[str, float, float], ...] | None,
+    delay_period_hz: float,
+    speed_kmh: ArrayLike,
+    bands: list[tuple[float, float]],
+) -> str | None:
+    """Why the grid ``f_hz`` is too coarse to integrate over ``bands`` at ``speed_kmh``, or ``None`` if it is not.
+
+    The a-priori rules of every integrating path (N_MVZ, Sperling's W_z, the standard method's spectral lines):
+    every resonance whose half-power width ``[f_n - zeta f_n, f_n + zeta f_n]`` meets a band spans at least
+    :data:`~railride._checks.STEPS_PER_HALF_POWER_WIDTH` steps, and at the lowest speed every band has at least
+    :data:`~railride._checks.STEPS_PER_DELAY_PERIOD` steps per period of the wheelset-delay ripple.
+
+    Parameters
+    ----------
+    f_hz : ndarray
+        Strictly ascending grid [Hz].
+    resonances : tuple of (name, frequency_hz, damping_ratio), or None
+        The modes to resolve (:func:`modal_resonances`); ``None``: only the delay ripple is checked.
+    delay_period_hz : float
+        Ripple period of the longest wheelset delay per m/s of speed (:attr:`PointTransfer.delay_period_hz`).
+    speed_kmh : array_like
+        The speeds [km/h] (the lowest sets the ripple period).
+    bands : list of (lo, hi)
+        The integration bands [Hz].
+
+    Returns
+    -------
+    str or None
+        The reason, in words, or ``None``.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> f = np.arange(0.5, 20.0001, 0.04)
+    >>> print(grid_problem(f, (("sharp", 2.0, 0.01),), 1 / 21.56, 250.0, [(0.5, 20.0)]))  # doctest: +ELLIPSIS
+    the grid does not resolve mode 'sharp' (2 Hz, damping ratio 0.01): its half-power width 0.04 Hz spans 1 ...
+    >>> grid_problem(f, (("damped", 2.0, 0.2),), 1 / 21.56, 250.0, [(0.5, 20.0)]) is None
+    True
+    """
+    f = np.asarray(f_hz, dtype=float)
+    steps = np.diff(f)
+    v_min = float(np.min(speed_kmh)) * _checks.KMH
+    period = v_min * delay_period_hz
+    for lo, hi in bands:
+        inside = (f[:-1] >= lo - 1e-9) & (f[1:] <= hi + 1e-9)
+        widest = float(steps[inside].max(initial=0.0))
+        if widest > period / _checks.STEPS_PER_DELAY_PERIOD * (1 + 1e-9):
+            return (
+                f"the grid step {widest:.3g} Hz is too coarse for {v_min / _checks.KMH:.4g} km/h: the wheelset "
+                f"delays make the response ripple with a period of {period:.3g} Hz, which needs at least "
+                f"{_checks.STEPS_PER_DELAY_PERIOD} steps"
+            )
+        for name, fn, zeta in resonances or ():
+            gamma = zeta * fn
+            if zeta >= 1 or fn + gamma < lo or fn - gamma > hi:
+                continue
+            near = inside & (f[1:] > fn - gamma) & (f[:-1] < fn + gamma)
+            widest = float(steps[near].max(initial=0.0))
+            if widest > 2 * gamma / _checks.STEPS_PER_HALF_POWER_WIDTH * (1 + 1e-9):
+                return (
+                    f"the grid does not resolve mode {name!r} ({fn:.4g} Hz, damping ratio {zeta:.2g}): its "
+                    f"half-power width {2 * gamma:.3g} Hz spans {2 * gamma / widest:.2g} grid steps, fewer than "
+                    f"{_checks.STEPS_PER_HALF_POWER_WIDTH}"
+                )
+    return None
 
 
 def check_resolved(
@@ -508,39 +717,13 @@ def check_resolved(
 ) -> None:
     """Refuse (``ValueError``) to integrate ``transfer`` over ``bands`` at ``speed_kmh`` unless the grid is fine enough.
 
-    With the transfer's modes: every mode damped (:func:`check_damped`); every
-    resonance whose half-power width ``[f_n - zeta f_n, f_n + zeta f_n]`` meets
-    a band spans at least :data:`~railride._checks.STEPS_PER_HALF_POWER_WIDTH`
-    steps. Always: at the lowest speed every band has at least
-    :data:`~railride._checks.STEPS_PER_DELAY_PERIOD` steps per delay period.
-    ``remedy`` says what to do instead.
+    With the transfer's modes: every mode damped (:func:`check_damped`); then the rules of
+    :func:`grid_problem`. ``remedy`` says what to do instead.
     """
     check_damped(transfer.resonances)
-    f = transfer.f_hz
-    steps = np.diff(f)
-    v_min = float(np.min(speed_kmh)) * _checks.KMH
-    period = v_min * transfer.delay_period_hz
-    for lo, hi in bands:
-        inside = (f[:-1] >= lo - 1e-9) & (f[1:] <= hi + 1e-9)
-        widest = float(steps[inside].max(initial=0.0))
-        if widest > period / _checks.STEPS_PER_DELAY_PERIOD * (1 + 1e-9):
-            raise ValueError(
-                f"the grid step {widest:.3g} Hz is too coarse for {v_min / _checks.KMH:.4g} km/h: the wheelset "
-                f"delays make the response ripple with a period of {period:.3g} Hz, which needs at least "
-                f"{_checks.STEPS_PER_DELAY_PERIOD} steps; {remedy}"
-            )
-        for name, fn, zeta in transfer.resonances or ():
-            gamma = zeta * fn
-            if zeta >= 1 or fn + gamma < lo or fn - gamma > hi:
-                continue
-            near = inside & (f[1:] > fn - gamma) & (f[:-1] < fn + gamma)
-            widest = float(steps[near].max(initial=0.0))
-            if widest > 2 * gamma / _checks.STEPS_PER_HALF_POWER_WIDTH * (1 + 1e-9):
-                raise ValueError(
-                    f"the grid does not resolve mode {name!r} ({fn:.4g} Hz, damping ratio {zeta:.2g}): its "
-                    f"half-power width {2 * gamma:.3g} Hz spans {2 * gamma / widest:.2g} grid steps, fewer than "
-                    f"{_checks.STEPS_PER_HALF_POWER_WIDTH}; {remedy}"
-                )
+    problem = grid_problem(transfer.f_hz, transfer.resonances, transfer.delay_period_hz, speed_kmh, bands)
+    if problem is not None:
+        raise ValueError(f"{problem}; {remedy}")
 
 
 def _integrate(
@@ -550,10 +733,10 @@ def _integrate(
     bands: list[tuple[float, float]],
     gain2: NDArray[np.float64] | None,
     every_other: bool = True,
-) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
-    """``(1/pi) ∫ G_k |W|² d omega`` per point on the grid and the relative change of its square root on every
-    other node (zero unless ``every_other``), both of shape ``(n_speeds, 3)`` (speeds flattened, evaluated in
-    chunks of bounded memory)."""
+) -> tuple[NDArray[np.float64], NDArray[np.float64] | None]:
+    """``(1/pi) ∫ G_k |W|² d omega`` per point on the grid and, with ``every_other``, on every other node of it
+    (the grid halved the other way: the same PSD serves both), each of shape ``(n_speeds, 3)`` (speeds
+    flattened, evaluated in chunks of bounded memory)."""
     f = transfer.f_hz
     gain = np.ones_like(f) if gain2 is None else gain2
     weights = np.stack([band_weights(f, lo, hi) for lo, hi in bands]) * gain
@@ -567,15 +750,35 @@ def _integrate(
     for start in range(0, flat.size, chunk):
         part = flat[start : start + chunk]
         g = temporal_psd(omega, part * _checks.KMH, a)
-        psd = g[:, None, :] * omega**4 * np.abs(transfer.frf(part)) ** 2  # (chunk, 3, n_f), as eqs. (22)-(23)
+        psd = g[:, None, :] * omega**4 * _frf_abs2(transfer, part)  # (chunk, 3, n_f), as eqs. (22)-(23)
         out[start : start + chunk] = np.einsum("skf,kf->sk", psd, weights) / np.pi
         if every_other:
             half[start : start + chunk] = np.einsum("skf,kf->sk", psd, coarse) / np.pi
-    if not every_other:
-        return out, np.zeros_like(out)
+    return out, (half if every_other else None)
+
+
+def _frf_abs2(transfer: PointTransfer, speed_kmh: NDArray[np.float64]) -> NDArray[np.float64]:
+    """``|H_k|²`` of :meth:`PointTransfer.frf` in real arithmetic, shape ``(n_speeds, 3, n_f)`` (speeds 1-D).
+
+    With ``theta_1 = omega (a_c + a_b) / V`` and ``theta_2 = omega (a_c - a_b) / V`` the four delays give
+    ``H = (h1 + h4) cos theta_1 + i (h1 - h4) sin theta_1 + (h2 + h3) cos theta_2 + i (h2 - h3) sin theta_2``:
+    four real waves instead of complex exponentials and products (about a third faster).
+    """
+    slowness = transfer.omega / (speed_kmh[:, None] * _checks.KMH)  # (S, n_f) rad/m
+    t1 = (transfer.a_c + transfer.a_b) * slowness
+    t2 = (transfer.a_c - transfer.a_b) * slowness
+    waves = (np.cos(t1)[:, None], np.sin(t1)[:, None], np.cos(t2)[:, None], np.sin(t2)[:, None])
+    h1, h2, h3, h4 = (transfer.h[:, j] for j in range(4))
+    terms = (h1 + h4, 1j * (h1 - h4), h2 + h3, 1j * (h2 - h3))  # (3, n_f) each
+    re = sum(c.real * w for c, w in zip(terms, waves, strict=True))
+    im = sum(c.imag * w for c, w in zip(terms, waves, strict=True))
+    return re * re + im * im
+
+
+def _change(coarse: NDArray[np.float64], fine: NDArray[np.float64]) -> NDArray[np.float64]:
+    """Relative change of the square root (the rms, the index) from the coarse to the fine integral."""
     with np.errstate(all="ignore"):
-        change = np.where(out > 0, np.abs(np.sqrt(half / out) - 1), 0.0)
-    return out, change
+        return np.where(fine > 0, np.abs(np.sqrt(coarse / fine) - 1), 0.0)
 
 
 def _posteriori(change: NDArray[np.float64], what: str, remedy: str) -> None:
@@ -607,11 +810,12 @@ def band_integrals(
     """
     speeds = checked_speed_kmh(speed_kmh)
     a = track_coefficient(track)
+    _checks.evaluations(speeds.size, transfer.f_hz.size * (1 if transfer.resonances else 2), what)
     check_resolved(transfer, speeds, bands, remedy)
-    out, change = _integrate(transfer, speeds, a, bands, gain2, every_other=transfer.resonances is None)
+    out, half = _integrate(transfer, speeds, a, bands, gain2, every_other=transfer.resonances is None)
     _checks.finite_result(what, out, lambda: f"speed_kmh = {_checks.show(speed_kmh)}")
-    if transfer.resonances is None:  # built by hand: no modes to check the grid against
-        _posteriori(change, what, remedy)
+    if half is not None:  # built by hand: no modes to check the grid against
+        _posteriori(_change(half, out), what, remedy)
     return out.reshape(speeds.shape + (3,))
 
 
@@ -669,33 +873,35 @@ def resolved_transfer(
     """
     vehicle = checked_vehicle("vehicle", vehicle)
     speeds = checked_speed_kmh(speed_kmh)
-    resonances = _resonances(vehicle)
-    check_damped(resonances, what)
+    resonances = modal_resonances(vehicle)
+    check_damped(resonances)
     delay = float(speeds.min()) * _checks.KMH / (2 * (vehicle.a_c + vehicle.a_b))
     edges = sorted({e for lo, hi in bands for e in (lo, hi)})
-    f = resolving_grid(edges, df_hz, resonances, delay)
+    # the grid is always checked once halved: it may have at most half the nodes one solve may use
+    f = resolving_grid(edges, df_hz, resonances, delay, max_nodes=MAX_NODES // 2)
+    _checks.evaluations(speeds.size, 2 * f.size, what)  # the grid halved is integrated at every speed
     a = track_coefficient(track)
 
-    def solved(grid: NDArray[np.float64]) -> tuple[PointTransfer, NDArray[np.float64]]:
-        transfer = _solve(vehicle, grid, resonances)
-        out, _ = _integrate(transfer, speeds, a, bands, None if gain is None else gain(grid), every_other=False)
-        _checks.finite_result(what, out, lambda: f"speed_kmh = {_checks.show(speed_kmh)}")
-        return transfer, out
-
-    transfer, out = solved(f)
     for _ in range(MAX_REFINEMENTS + 1):
-        finer = np.sort(np.concatenate([f, (f[1:] + f[:-1]) / 2]))
-        transfer_2, out_2 = solved(finer)
-        with np.errstate(all="ignore"):
-            change = np.where(out_2 > 0, np.abs(np.sqrt(out / out_2) - 1), 0.0)
+        # the grid halved: its even nodes are the grid, so one solve and one PSD give both integrals
+        finer = np.empty(2 * f.size - 1)
+        finer[0::2], finer[1::2] = f, (f[1:] + f[:-1]) / 2
+        fine_transfer = _solve(vehicle, finer, resonances)
+        gain2 = None if gain is None else gain(finer)
+        fine, coarse = _integrate(fine_transfer, speeds, a, bands, gain2, every_other=True)
+        _checks.finite_result(what, fine, lambda: f"speed_kmh = {_checks.show(speed_kmh)}")
+        change = _change(coarse, fine)
         if np.all(change <= HALVING_TOLERANCE):
-            return transfer, out
-        if 2 * finer.size > MAX_NODES:
+            transfer = PointTransfer(f, fine_transfer.h[:, :, 0::2], vehicle.a_c, vehicle.a_b, resonances)
+            return transfer, coarse
+        if 2 * finer.size > MAX_NODES or speeds.size * 2 * finer.size > _checks.MAX_EVALUATIONS:
             break
-        f, transfer, out = finer, transfer_2, out_2
+        f = finer
+    many = " at this many speeds" if 2 * finer.size <= MAX_NODES else ""
     raise ValueError(
         f"{what} is not converged even on {finer.size} nodes: halving the grid still changes it by "
-        f"{100 * float(np.nanmax(change)):.2g} %; this vehicle's response is too sharp to integrate"
+        f"{100 * float(np.nanmax(change)):.2g} %; this vehicle's response is too sharp to integrate{many} "
+        "within the memory and time of one call"
     )
 
 

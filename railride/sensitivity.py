@@ -14,6 +14,7 @@ from functools import cache
 import numpy as np
 from numpy.typing import NDArray
 
+from railride import _checks
 from railride.comfort import comfort_index
 from railride.response import POINTS
 from railride.vehicle import Vehicle, checked_vehicle
@@ -97,7 +98,7 @@ def comfort_sweep(
     ValueError
         For an unknown field, an empty ``values``, or a value the vehicle refuses.
     TypeError
-        If ``vehicle`` is not a :class:`~railride.Vehicle`.
+        If ``vehicle`` is not a :class:`~railride.Vehicle`, ``field`` not a string, or a number of the wrong type.
 
     Examples
     --------
@@ -107,14 +108,20 @@ def comfort_sweep(
     True
     """
     checked_vehicle("vehicle", vehicle)
-    vals = np.asarray(values, dtype=float).ravel()
-    if vals.size == 0:
-        raise ValueError("values must hold at least one value")
+    _field(field)
+    vals = _checks.real_array("values", values, "(SI units of the field)").ravel()
+    speed = float(_checks.speed_kmh(_checks.scalar("speed_kmh", speed_kmh, "km/h")))
     rows = []
     for x in vals:
-        ci = comfort_index(vehicle.replace(**{field: float(x)}), speed_kmh, track)
+        ci = comfort_index(vehicle.replace(**{field: float(x)}), speed, track)
         rows.append([ci.C, ci.B1, ci.B2])
-    return ComfortSweep(field, vals, float(speed_kmh), track, np.array(rows))
+    return ComfortSweep(field, vals, speed, track, np.array(rows))
+
+
+def _field(field: object) -> str:
+    if not isinstance(field, str):
+        raise TypeError(f"field must be the name of a Vehicle field (a string), got {_checks.show(field)}")
+    return field
 
 
 def value_for_index(
@@ -158,7 +165,8 @@ def value_for_index(
         For an unknown point or field, a value the vehicle refuses, a target
         that is not finite and > 0, or a bracket whose ends do not enclose the target.
     TypeError
-        If ``vehicle`` is not a :class:`~railride.Vehicle`.
+        If ``vehicle`` is not a :class:`~railride.Vehicle`, ``field`` or ``point`` not a string, ``bracket``
+        not a pair, or a number of the wrong type.
 
     Examples
     --------
@@ -170,12 +178,17 @@ def value_for_index(
     from scipy.optimize import brentq
 
     checked_vehicle("vehicle", vehicle)
+    _field(field)
+    if not isinstance(point, str):
+        raise TypeError(f"point must be a string, one of {', '.join(POINTS)}, got {_checks.show(point)}")
     if point not in POINTS:
         raise ValueError(f"point must be one of {', '.join(POINTS)}, got {point!r}")
-    target = float(n_mv)
+    target = _checks.scalar("n_mv", n_mv, "")
     if not np.isfinite(target) or target <= 0:
         raise ValueError(f"n_mv must be finite and > 0, got {n_mv!r}")
-    lo, hi = (float(b) for b in bracket)
+    if not isinstance(bracket, (tuple, list)) or len(bracket) != 2:
+        raise TypeError(f"bracket must be a pair (lower, upper), got {_checks.show(bracket)}")
+    lo, hi = (_checks.scalar("bracket", b, "") for b in bracket)
     if not lo < hi:
         raise ValueError(f"bracket must be (lower, upper) with lower < upper, got {bracket!r}")
 

@@ -37,9 +37,11 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 import railride as rr
-from railride._checks import band, positive_array, positive_scalar
-from railride.comfort import MAX_DF_HZ
-from railride.response import resolved_transfer
+from railride import _checks
+from railride._checks import band, positive_array
+from railride.comfort import MAX_DF_HZ, checked_step
+from railride.response import DEFAULT_STEP_HZ, band_integrals, resolved_transfer
+from railride.track import track_coefficient
 
 __all__ = ["SPERLING_BAND_HZ", "sperling_weighting", "sperling_wz", "SperlingIndex", "sperling_index"]
 
@@ -99,6 +101,8 @@ def sperling_wz(f_hz: ArrayLike, psd_hz: ArrayLike) -> NDArray[np.float64] | flo
 
     Raises
     ------
+    TypeError
+        If ``f_hz`` or ``psd_hz`` is not real numbers.
     ValueError
         If the grid is not ascending with at least 2 points, the shapes differ, or
         the PSD is negative or not finite.
@@ -114,7 +118,7 @@ def sperling_wz(f_hz: ArrayLike, psd_hz: ArrayLike) -> NDArray[np.float64] | flo
     3.69
     """
     f = positive_array("f_hz", f_hz, "Hz")
-    g = np.asarray(psd_hz, dtype=float)
+    g = _checks.real_array("psd_hz", psd_hz, "(m/s²)²/Hz")
     if f.ndim != 1 or f.size < 2 or np.any(np.diff(f) <= 0):
         raise ValueError("f_hz must be one-dimensional, ascending, with at least 2 points")
     if g.shape[-1:] != f.shape:
@@ -177,16 +181,21 @@ def sperling_index(
     track: str = "low",
     *,
     band_hz: tuple[float, float] = SPERLING_BAND_HZ,
-    df_hz: float = 0.04,
+    df_hz: float = DEFAULT_STEP_HZ,
 ) -> SperlingIndex:
     """Sperling's ride index W_z (vertical) at C, B1, B2.
+
+    ``W_z = 4.42 (∫ B² G_a df)^0.15`` over the band, by the trapezoid rule, with the accuracy rules of the
+    comfort index: a vehicle is accepted as :func:`railride.comfort_index` accepts it (the same refusal for an
+    undamped mode) and solved on a grid built and verified for it
+    (:func:`railride.response.resolved_transfer`, with ``B²`` as the weighting of the halving check); a
+    transfer passed in must resolve the response (:func:`railride.response.check_resolved`).
 
     Parameters
     ----------
     model : Vehicle or PointTransfer
-        A vehicle (its transfer is solved on a grid over ``band_hz`` with steps of
-        at most ``df_hz``), or a transfer solved on a grid whose nodes include the
-        band edges (reused for cheap sweeps).
+        A vehicle (its transfer is solved on a grid over ``band_hz`` built for it from steps of at most
+        ``df_hz``), or a transfer solved on a grid whose nodes include the band edges (reused for cheap sweeps).
     speed_kmh : float or array
         Running speed(s) [km/h].
     track : {"low", "high"}
@@ -194,7 +203,7 @@ def sperling_index(
     band_hz : (float, float)
         Integration band [Hz].
     df_hz : float
-        Grid step when ``model`` is a vehicle, at most 0.1 Hz.
+        Largest grid step when ``model`` is a vehicle, 1e-4–0.1 Hz (:func:`railride.comfort.checked_step`).
 
     Returns
     -------
@@ -202,8 +211,12 @@ def sperling_index(
 
     Raises
     ------
+    TypeError
+        For a model that is neither a Vehicle nor a PointTransfer, a band that is not a pair, or a number of the
+        wrong type.
     ValueError
-        For an invalid band, speed, track or grid, or a vehicle without damping.
+        For an invalid band, speed, track or grid step, a vehicle with an undamped mode, or a transfer whose grid
+        does not resolve the response.
 
     Examples
     --------
@@ -213,27 +226,28 @@ def sperling_index(
     >>> bool(1.0 < wz.C < 3.0)
     True
     """
+    if not isinstance(band_hz, (tuple, list)) or len(band_hz) != 2:
+        raise TypeError(f"band_hz must be a pair (lower, upper) in Hz, got {_checks.show(band_hz)}")
     lo, hi = band("Sperling", *band_hz)
+    speeds = _checks.speed_kmh(speed_kmh)
+    track_coefficient(track)
+    what = "Sperling's W_z"
     if isinstance(model, rr.Vehicle):
-        step = positive_scalar("df_hz", df_hz, "Hz")
-        if step > MAX_DF_HZ:
-            raise ValueError(f"df_hz must be at most {MAX_DF_HZ} Hz to resolve the response, got {step!r}")
-        # the accuracy mechanism of the comfort index: every mode damped, resonances and delay ripple resolved,
-        # the grid halved until W_z's mean square no longer changes
-        model, _ = resolved_transfer(
-            model, [(lo, hi)] * 3, speed_kmh, step, lambda f: sperling_weighting(f) ** 2, "Sperling's W_z", track
-        )
-    elif not isinstance(model, rr.PointTransfer):
-        raise ValueError(f"model must be a Vehicle or a PointTransfer, got {type(model).__name__}")
-    f = model.f_hz
-    tol = 1e-9
-    if not (np.any(np.abs(f - lo) < tol) and np.any(np.abs(f - hi) < tol)):
-        raise ValueError(f"band ({lo}, {hi}) Hz must start and end on nodes of the transfer's grid")
-    if np.diff(f).max(initial=0.0) > MAX_DF_HZ + 1e-12:
-        raise ValueError(f"the transfer's frequency grid is coarser than {MAX_DF_HZ} Hz")
-    inside = (f >= lo - tol) & (f <= hi + tol)
-    psd = 2.0 * rr.acceleration_psd(model, speed_kmh, track)[..., inside]  # one-sided, per Hz
-    wz = sperling_wz(f[inside], psd)  # (..., 3)
-    speed = np.asarray(speed_kmh, dtype=float)
-    values = {k: (float(wz[..., i]) if np.ndim(wz) == 1 else wz[..., i]) for i, k in enumerate(rr.POINTS)}
-    return SperlingIndex(speed_kmh=float(speed) if speed.ndim == 0 else speed, track=track, band_hz=(lo, hi), **values)
+        _, ms = resolved_transfer(model, [(lo, hi)] * 3, speeds, checked_step(df_hz), _b2, what, track)
+        ms = ms.reshape(speeds.shape + (3,))
+    elif isinstance(model, rr.PointTransfer):
+        if np.diff(model.f_hz).max(initial=0.0) > MAX_DF_HZ + 1e-12:
+            raise ValueError(f"the transfer's frequency grid is coarser than {MAX_DF_HZ} Hz")
+        remedy = "pass the vehicle itself, or solve the transfer on a grid built for it (railride.comfort_grid)"
+        ms = band_integrals(model, speeds, track, [(lo, hi)] * 3, _b2(model.f_hz), what, remedy)
+    else:
+        raise TypeError(f"model must be a Vehicle or a PointTransfer, got {type(model).__name__}")
+    wz = _SCALE * ms**_EXPONENT  # (1/pi) ∫ G B² d omega = ∫ B² G_a df with G_a = 2 G, the one-sided PSD per Hz
+    values = {k: (float(wz[..., i]) if wz.ndim == 1 else wz[..., i]) for i, k in enumerate(rr.POINTS)}
+    return SperlingIndex(
+        speed_kmh=float(speeds) if speeds.ndim == 0 else speeds, track=track, band_hz=(lo, hi), **values
+    )
+
+
+def _b2(f_hz: NDArray[np.float64]) -> NDArray[np.float64]:
+    return sperling_weighting(f_hz) ** 2

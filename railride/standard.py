@@ -38,12 +38,20 @@ The accuracy of the digitisation is stated, not assumed: with the defaults (400 
 prewarp 12 Hz) the digital ``W_ab`` is within 0.4 % of ``weighting_gain`` over
 0.4–20 Hz (:class:`DigitalWeighting` carries the measured maximum), and the hold
 attenuates a harmonic at ``f`` by ``sinc²(f / fs)`` (0.13 % at 8 Hz).
+
+The method keeps the rules of the other comfort paths (the vehicle accepted as by
+:func:`railride.comfort_index`, the track's spectral lines as fine as any comfort grid),
+stays within the memory budget (:data:`MAX_RECORD_SAMPLES`, :data:`MAX_TOTAL_SAMPLES`),
+reports the sampling uncertainty of one record's ``N_MV`` with the value
+(:attr:`StandardComfort.spread`), and can run on a non-stationary track of sections of
+different quality (:func:`section_envelope`), where ``a_P95 / sigma`` rises above its
+stationary value. The value for Table 1 is the stationary, Gaussian case: a lower bound.
 """
 
 from __future__ import annotations
 
-import numbers
 import sys
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -52,10 +60,13 @@ from scipy import linalg, signal
 from scipy.stats import gamma
 
 import railride as rr
-from railride._checks import positive_scalar, speed_ms
+from railride import _checks
+from railride._checks import flag, positive_scalar, speed_ms, whole_number
 from railride.model import point_output_vectors, system_matrices
+from railride.response import accepted_vehicle, band_integrals, grid_problem, modal_resonances, resolved_transfer
 from railride.track import temporal_psd, track_coefficient
-from railride.weighting import _quad
+from railride.vehicle import checked_vehicle
+from railride.weighting import second_order_factor
 
 __all__ = [
     "WINDOW_S",
@@ -69,6 +80,7 @@ __all__ = [
     "discrete_vehicle",
     "carbody_acceleration",
     "apply_weighting",
+    "section_envelope",
     "window_rms",
     "percentile_95",
     "weighted_sigma",
@@ -84,19 +96,27 @@ GAIN_CHECK_BAND_HZ = (0.4, 20.0)
 """Band over which the digital weighting is checked against the analog one [Hz]."""
 MAX_WEIGHTING_ERROR = 0.01
 """Largest relative gain error of the digital W_ab accepted over :data:`GAIN_CHECK_BAND_HZ`."""
+MAX_RECORD_SAMPLES = 2**22
+"""Most samples one synthesised record may hold: 4.2 million, 10 486 s (2.9 h) at 400 Hz. A record is simulated
+alone, at about 300 B per sample (the four wheelset inputs and rates, each mode's recursion, the three weighted
+outputs): 1.2 GiB at the bound, inside :data:`railride._checks.MEMORY_BUDGET_BYTES`."""
+MAX_TOTAL_SAMPLES = 2**23
+"""Most samples one call may simulate over all its speeds and records: 8.4 million, 70 records of 5 minutes at
+400 Hz. The records run one after another (memory as one record), at about 2 µs of CPU per sample on the project's
+2-core machine: 15–20 s at the bound."""
+MAX_SEED = 2**63 - 1
+"""Largest seed (any non-negative 64-bit integer)."""
+SIGMA_STEP_HZ = 0.01
+"""Starting step of the grid of :func:`weighted_sigma` and :func:`window_statistics` for a vehicle [Hz] (refined
+and verified by halving, as every grid; fine enough for the autocovariance over a 5-s window)."""
+SPREAD_RECORDS = 50
+"""Records of the spectral model behind the predicted sampling spread of N_MV (its own precision about 10 %)."""
+SECTION_TRANSITION = 0.1
+"""Length of the smooth (raised-cosine) change of amplitude between two track sections, as a fraction of a
+section: the track level has no step, and the vehicle sees the new quality come in over about a tenth of a
+section."""
 _N_CHECK = 2000
 _DECAY = 1e-15  # a transient below this fraction of its initial value is gone
-
-
-def _whole(name: str, value: object, lo: int, hi: int | None = None) -> int:
-    """A Python/numpy integer in ``[lo, hi]``, or ``ValueError`` naming it (bool and float refused)."""
-    if isinstance(value, bool) or not isinstance(value, numbers.Integral):
-        raise ValueError(f"{name} must be a whole number, got {value!r}")
-    v = int(value)
-    if v < lo or (hi is not None and v > hi):
-        bound = f">= {lo}" if hi is None else f"from {lo} to {hi}"
-        raise ValueError(f"{name} must be {bound}, got {v!r}")
-    return v
 
 
 # --------------------------------------------------------------------------- weighting
@@ -136,7 +156,7 @@ def _analog_wab_zpk(c: rr.WeightingConstants) -> tuple[NDArray, NDArray, float]:
     """Zeros, poles and gain of ``W_ab = W_a W_b`` (eqs. 20–21, EN 12299 numbering), in rad/s."""
 
     def roots(f_hz: float, q: float) -> NDArray[np.complex128]:
-        return np.roots(_quad(f_hz, q))  # the second-order factors of railride.weighting
+        return np.roots(second_order_factor(f_hz, q))  # the second-order factors of railride.weighting
 
     zeros = np.concatenate([[0.0, 0.0, -2 * np.pi * c.f3], roots(c.f5, c.q3)])
     poles = np.concatenate([roots(c.f1, c.q1), roots(c.f2, c.lowpass_q), roots(c.f4, c.q2), roots(c.f6, c.q4)])
@@ -170,6 +190,8 @@ def digital_weighting(
 
     Raises
     ------
+    TypeError
+        If ``weighting`` is not a ``WeightingConstants``, or a frequency not one real number.
     ValueError
         If a frequency is not finite and positive, ``fs_hz`` is not above 200 Hz,
         ``prewarp_hz`` is not below ``fs_hz / 2``, or the digital gain deviates from
@@ -184,7 +206,7 @@ def digital_weighting(
     """
     c = rr.EN12299_WB if weighting is None else weighting
     if not isinstance(c, rr.WeightingConstants):
-        raise ValueError(f"weighting must be a WeightingConstants, got {type(c).__name__}")
+        raise TypeError(f"weighting must be a WeightingConstants, got {type(c).__name__}")
     fs = positive_scalar("fs_hz", fs_hz, "Hz")
     fp = positive_scalar("prewarp_hz", prewarp_hz, "Hz")
     if fs <= 2 * c.f2:
@@ -235,7 +257,7 @@ def apply_weighting(a: ArrayLike, weighting: DigitalWeighting) -> NDArray[np.flo
     >>> bool(np.isclose(gain, rr.weighting_gain(8.0), rtol=5e-3))  # the analog gain of W_ab at 8 Hz
     True
     """
-    x = np.asarray(a, dtype=float)
+    x = _checks.real_array("a", a, "m/s²")
     n = x.shape[-1]
     n_warm = int(np.ceil(np.log(_DECAY) / np.log(weighting.pole_radius)))
     reps = -(-n_warm // n)
@@ -281,6 +303,12 @@ class WheelsetInputs:
 def _record_samples(duration_s: object, fs_hz: object) -> tuple[float, float, int]:
     dur = positive_scalar("duration_s", duration_s, "s")
     fs = positive_scalar("fs_hz", fs_hz, "Hz")
+    if dur * fs > MAX_RECORD_SAMPLES:
+        raise ValueError(
+            f"duration_s * fs_hz = {dur:g} s x {fs:g} Hz = {dur * fs:.3g} samples, more than the {MAX_RECORD_SAMPLES} "
+            f"one record may hold (memory budget {_checks.MEMORY_BUDGET_BYTES / 2**30:g} GiB): at {fs:g} Hz at most "
+            f"{MAX_RECORD_SAMPLES / fs:.0f} s"
+        )
     n = int(round(dur * fs))
     if abs(n - dur * fs) > 1e-6 * max(1.0, dur * fs):
         raise ValueError(f"duration_s * fs_hz must be a whole number of samples, got {dur!r} s at {fs!r} Hz")
@@ -295,6 +323,96 @@ def _unit_draws(n_lines: int, seed: int, realisation: int, random_amplitudes: bo
     return np.sqrt(2.0) * np.exp(2j * np.pi * rng.random(n_lines))
 
 
+def _checked_sections(sections: object, n_max: int) -> tuple[float, ...] | None:
+    """The relative amplitudes of the track sections: ``None``, or 1 to ``n_max`` finite values >= 0, not all 0."""
+    if sections is None:
+        return None
+    amps = np.atleast_1d(_checks.real_array("sections", sections, "(relative amplitudes)"))
+    if amps.ndim != 1:
+        raise ValueError(f"sections must be a one-dimensional sequence of relative amplitudes, got shape {amps.shape}")
+    if not np.all(np.isfinite(amps)) or np.any(amps < 0) or not np.any(amps > 0):
+        raise ValueError(
+            f"sections must hold finite relative amplitudes >= 0, not all zero, got {_checks.show(sections)}"
+        )
+    if amps.size > n_max:
+        raise ValueError(
+            f"sections holds {amps.size} sections, more than the {n_max} 5-s windows of the zone: a section shorter "
+            "than a window has no rms of its own"
+        )
+    return tuple(float(a) for a in amps)
+
+
+def section_envelope(
+    x_m: ArrayLike, sections: Sequence[float], length_m: float
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """The amplitude ``g(x)`` of a track made of equal sections of different quality, and its slope ``g'(x)``.
+
+    The zone ``[0, length_m)`` is divided into ``len(sections)`` equal sections; section ``i`` has the relative
+    amplitude ``sections[i]``, and between two sections the amplitude changes smoothly (a raised cosine over
+    :data:`SECTION_TRANSITION` of a section, centred on the boundary; the last section leads back into the
+    first, so ``g`` is periodic). ``g`` is scaled to a mean square of 1 over the zone: a track ``g(x) eta(x)``
+    keeps the overall rms of ``eta`` (eq. 2), and only its distribution along the line changes.
+
+    Parameters
+    ----------
+    x_m : array_like
+        Positions along the track [m] (any real values: the zone repeats).
+    sections : sequence of float
+        Relative amplitudes, >= 0, not all zero.
+    length_m : float
+        Length of the zone [m], > 0.
+
+    Returns
+    -------
+    g : ndarray
+        The amplitude at each position (dimensionless), the shape of ``x_m``.
+    slope : ndarray
+        ``dg/dx`` [1/m].
+
+    Raises
+    ------
+    TypeError
+        If an argument is not real numbers.
+    ValueError
+        If ``sections`` is empty, negative, all zero or not finite, or ``length_m`` not finite and > 0.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from railride.standard import section_envelope
+    >>> x = np.linspace(0.0, 1000.0, 100_000, endpoint=False)
+    >>> g, _ = section_envelope(x, [1.0, 3.0], 1000.0)
+    >>> round(float(np.mean(g**2)), 6), round(float(g[25_000] / g[75_000]), 6)  # unit mean square; ratio 1 : 3
+    (1.0, 0.333333)
+    """
+    amps = np.asarray(_checked_sections(sections, 10**6), dtype=float)
+    length = positive_scalar("length_m", length_m, "m")
+    x = np.mod(_checks.real_array("x_m", x_m, "m"), length)
+    n = amps.size
+    sec = length / n
+    w = SECTION_TRANSITION * sec
+    i = np.minimum((x // sec).astype(int), n - 1)
+    prev, here, nxt = amps[i - 1], amps[i], amps[(i + 1) % n]
+    u_in = (x - i * sec) / w + 0.5  # < 1: coming in from the previous section
+    u_out = (x - (i + 1) * sec) / w + 0.5  # > 0: leaving for the next one
+    entering, leaving = u_in < 1, u_out > 0
+    lo = np.where(entering, prev, here)
+    hi = np.where(entering, here, np.where(leaving, nxt, here))
+    u = np.where(entering, u_in, np.where(leaving, u_out, 0.0))
+    g = lo + (hi - lo) * (1 - np.cos(np.pi * u)) / 2
+    slope = (hi - lo) * np.pi / 2 * np.sin(np.pi * u) / w
+    # mean square over the zone, exactly: plateaus, and each transition a -> b, whose mean of g² is
+    # a² + a (b - a) + 3/8 (b - a)² (the mean of ((1 - cos(pi u)) / 2)² over u in [0, 1] is 3/8)
+    a, b = np.roll(amps, 1), amps
+    ms = (np.sum(amps**2) * (sec - w) + w * np.sum(a**2 + a * (b - a) + 0.375 * (b - a) ** 2)) / length
+    scale = 1 / np.sqrt(ms)
+    return g * scale, slope * scale
+
+
+def _line_count(duration_s: float, f_max_hz: float) -> int:
+    return int(np.floor(f_max_hz * duration_s + 1e-9))
+
+
 def wheelset_inputs(
     vehicle: rr.Vehicle,
     speed_kmh: float,
@@ -306,6 +424,8 @@ def wheelset_inputs(
     fs_hz: float = 400.0,
     f_max_hz: float = 40.0,
     random_amplitudes: bool = True,
+    sections: Sequence[float] | None = None,
+    zone_s: float | None = None,
 ) -> WheelsetInputs:
     """A seeded track realisation of eq. (2) under the four wheelsets (eq. 1), periodic over ``duration_s``.
 
@@ -331,17 +451,29 @@ def wheelset_inputs(
         Gaussian coefficients (True) or fixed modulus with random phase (False);
         with False the mean square of any linear response over the record equals
         the discrete spectral sum exactly.
+    sections : sequence of float, optional
+        A non-stationary track: the relative amplitudes of equal sections of the
+        zone (:func:`section_envelope`); the level under wheelset ``j`` is
+        ``g(x_j) eta(x_j)`` at ``x_j = V t + d_j``. ``None``: a stationary track.
+    zone_s : float, optional
+        With ``sections``: the time [s] the vehicle takes over the zone the sections divide; a whole fraction of
+        ``duration_s`` (the zone repeats). Default ``duration_s``.
 
     Returns
     -------
     WheelsetInputs
+        ``coefficients`` are those of the stationary ``eta``, before the sections' amplitudes.
 
     Raises
     ------
+    TypeError
+        For an argument of the wrong type (a vehicle that is not a ``Vehicle``, a bool or string for a
+        number, a float seed, a string for ``random_amplitudes``).
     ValueError
         For a speed or frequency that is not finite and positive, an unknown track,
         ``f_max_hz`` not below the Nyquist frequency, a record shorter than one
-        period of ``f_max``, or a non-integer sample count.
+        period of ``f_max`` or longer than :data:`MAX_RECORD_SAMPLES`, a non-integer
+        sample count, or sections that are not relative amplitudes of a whole fraction of the record.
 
     Examples
     --------
@@ -351,27 +483,38 @@ def wheelset_inputs(
     >>> w.z.shape
     (4, 4000)
     """
-    v = float(speed_ms(positive_scalar("speed_kmh", speed_kmh, "km/h")))
+    vehicle = checked_vehicle("vehicle", vehicle)
+    v = float(speed_ms(_checks.scalar("speed_kmh", speed_kmh, "km/h")))
     a = track_coefficient(track)
-    seed = _whole("seed", seed, 0)
-    realisation = _whole("realisation", realisation, 0)
+    seed = whole_number("seed", seed, (0, MAX_SEED))
+    realisation = whole_number("realisation", realisation, (0, MAX_SEED))
+    random_amplitudes = flag("random_amplitudes", random_amplitudes)
     dur, fs, n = _record_samples(duration_s, fs_hz)
     fmax = positive_scalar("f_max_hz", f_max_hz, "Hz")
     if fmax >= fs / 2:
         raise ValueError(f"f_max_hz must be below the Nyquist frequency {fs / 2:g} Hz, got {fmax!r}")
-    k = np.arange(1, int(np.floor(fmax * dur + 1e-9)) + 1)
+    zone = dur if zone_s is None else positive_scalar("zone_s", zone_s, "s")
+    if abs(dur / zone - round(dur / zone)) > 1e-9 or round(dur / zone) < 1:
+        raise ValueError(f"zone_s = {zone:g} s must be a whole fraction of duration_s = {dur:g} s")
+    amps = _checked_sections(sections, max(1, int(round(zone / WINDOW_S))))
+    k = np.arange(1, _line_count(dur, fmax) + 1)
     if k.size == 0:
         raise ValueError(f"duration_s = {dur!r} s holds no spectral line up to f_max_hz = {fmax!r} Hz")
     f = k / dur
     omega = 2 * np.pi * f
     g = temporal_psd(omega, np.array(v), a)  # paper convention, per rad/s
-    coef = np.sqrt(2 * g / dur) * _unit_draws(k.size, seed, realisation, bool(random_amplitudes))
+    coef = np.sqrt(2 * g / dur) * _unit_draws(k.size, seed, realisation, random_amplitudes)
     d = np.asarray(vehicle.wheelset_offsets, dtype=float)
     spec = np.zeros((4, n // 2 + 1), dtype=complex)
     spec[:, k] = 0.5 * n * coef * np.exp(1j * np.outer(d / v, omega))  # z_wj(t) = eta(V t + d_j)
     z = np.fft.irfft(spec, n=n, axis=-1)
     spec[:, k] *= 1j * omega
     z_dot = np.fft.irfft(spec, n=n, axis=-1)
+    if amps is not None:
+        x = v * (np.arange(n) / fs) + d[:, None]  # (4, n): where each wheelset is
+        env, slope = section_envelope(x, amps, v * zone)
+        z_dot = env * z_dot + v * slope * z  # d/dt [g(V t + d) eta(V t + d)]
+        z = env * z
     return WheelsetInputs(fs, z, z_dot, f, coef)
 
 
@@ -492,8 +635,10 @@ def carbody_acceleration(model: DiscreteVehicle, inputs: WheelsetInputs) -> NDAr
 
     Raises
     ------
+    TypeError
+        If the arguments are of the wrong types.
     ValueError
-        If the arguments are of the wrong types or their sample rates differ.
+        If their sample rates differ.
 
     Examples
     --------
@@ -505,19 +650,24 @@ def carbody_acceleration(model: DiscreteVehicle, inputs: WheelsetInputs) -> NDAr
     (3, 2000)
     """
     if not isinstance(model, DiscreteVehicle) or not isinstance(inputs, WheelsetInputs):
-        raise ValueError("carbody_acceleration needs a DiscreteVehicle and WheelsetInputs")
+        raise TypeError(
+            f"carbody_acceleration needs a DiscreteVehicle and WheelsetInputs, got {type(model).__name__} and "
+            f"{type(inputs).__name__}"
+        )
     if abs(model.fs_hz - inputs.fs_hz) > 1e-9 * model.fs_hz:
         raise ValueError(f"sample rates differ: vehicle {model.fs_hz:g} Hz, inputs {inputs.fs_hz:g} Hz")
     u = np.concatenate([inputs.z, inputs.z_dot])  # (8, n)
     n = u.shape[1]
-    g = model.input_rows.real @ u + 1j * (model.input_rows.imag @ u)  # (m, n), real products
-    xi = np.empty_like(g)
-    for i, lam in enumerate(model.eigenvalues):
+    out = model.feedthrough @ u
+    xi = np.empty(n, dtype=complex)
+    for i, lam in enumerate(model.eigenvalues):  # one mode at a time: the memory of a few signals, not of all modes
+        g = model.input_rows[i].real @ u + 1j * (model.input_rows[i].imag @ u)  # (n,), real products
         a = [1.0, -lam]
-        end = signal.lfilter([1.0], a, g[i])[-1]  # xi[N] from xi[0] = 0
-        xi[i, 0] = end / (1.0 - lam**n)  # periodic: xi[N] = xi[0]
-        xi[i, 1:] = signal.lfilter([1.0], a, g[i, :-1], zi=[lam * xi[i, 0]])[0]
-    return (model.output_cols @ xi).real + model.feedthrough @ u
+        end = signal.lfilter([1.0], a, g)[-1]  # xi[N] from xi[0] = 0
+        xi[0] = end / (1.0 - lam**n)  # periodic: xi[N] = xi[0]
+        xi[1:] = signal.lfilter([1.0], a, g[:-1], zi=[lam * xi[0]])[0]
+        out += model.output_cols[:, i : i + 1].real * xi.real - model.output_cols[:, i : i + 1].imag * xi.imag
+    return out
 
 
 # --------------------------------------------------------------------------- statistics
@@ -550,7 +700,7 @@ def window_rms(a: ArrayLike, fs_hz: float, window_s: float = WINDOW_S) -> NDArra
     >>> window_rms(np.r_[np.ones(10), 2 * np.ones(10)], fs_hz=2.0)
     array([1., 2.])
     """
-    x = np.asarray(a, dtype=float)
+    x = _checks.real_array("a", a, "m/s²")
     fs = positive_scalar("fs_hz", fs_hz, "Hz")
     w = positive_scalar("window_s", window_s, "s")
     m = int(round(w * fs))
@@ -597,25 +747,51 @@ def percentile_95(values: ArrayLike, method: str = "linear") -> NDArray[np.float
     >>> float(percentile_95(np.arange(1.0, 61.0)))
     57.05
     """
-    x = np.asarray(values, dtype=float)
-    if x.shape[-1] < 1 or not np.all(np.isfinite(x)):
+    x = _checks.real_array("values", values, "", allow_empty=True)
+    if x.ndim < 1 or x.shape[-1] < 1 or not np.all(np.isfinite(x)):
         raise ValueError("percentile_95 needs at least one value, all finite")
     return np.percentile(x, 95.0, axis=-1, method=method)
 
 
+def _wab2(f_hz: NDArray[np.float64]) -> NDArray[np.float64]:
+    return rr.weighting_gain(f_hz, "ab") ** 2
+
+
+def _weighted_mean_square(
+    model: rr.Vehicle | rr.PointTransfer, speeds: NDArray[np.float64], track: str, band_hz: object, what: str
+) -> tuple[rr.PointTransfer, NDArray[np.float64], tuple[float, float]]:
+    """The transfer and ``(1/pi) ∫_band G |H_ab|² d omega`` per (flattened) speed and point, on a checked grid.
+
+    A vehicle is solved on the grid of :func:`railride.response.resolved_transfer` (refined and verified by
+    halving, from :data:`SIGMA_STEP_HZ`); a transfer is checked against the same a-priori rules as in
+    :func:`railride.comfort_index` (every mode damped, resonances and delay ripple resolved).
+    """
+    if not isinstance(band_hz, (tuple, list)) or len(band_hz) != 2:
+        raise TypeError(f"band_hz must be a pair (lower, upper) in Hz, got {_checks.show(band_hz)}")
+    band = _checks.band("band_hz", *band_hz)
+    if isinstance(model, rr.Vehicle):
+        transfer, ms = resolved_transfer(model, [band] * 3, speeds, SIGMA_STEP_HZ, _wab2, what, track)
+        return transfer, ms, band
+    if not isinstance(model, rr.PointTransfer):
+        raise TypeError(f"model must be a Vehicle or a PointTransfer, got {type(model).__name__}")
+    remedy = "pass the vehicle itself, or solve the transfer on railride.comfort_grid(vehicle=vehicle, speed_kmh=...)"
+    ms = band_integrals(model, speeds, track, [band] * 3, _wab2(model.f_hz), what, remedy)
+    return model, ms.reshape(-1, 3), band
+
+
 def weighted_sigma(
-    transfer: rr.PointTransfer, speed_kmh: ArrayLike, track: str = "low", *, band_hz: tuple[float, float]
+    model: rr.Vehicle | rr.PointTransfer, speed_kmh: ArrayLike, track: str = "low", *, band_hz: tuple[float, float]
 ) -> NDArray[np.float64]:
     """Spectral rms of the ``W_ab``-weighted acceleration at C, B1, B2 over ``band_hz`` [m/s²].
 
-    ``sqrt((1/pi) ∫ G_k |H_ab|² d omega)`` by the trapezoid rule on the transfer's
-    grid restricted to the band (its edges must be grid nodes); the same
-    integrand as eqs. (26)–(27) without the factor ``6 Phi⁻¹(0.95)``.
+    ``sqrt((1/pi) ∫ G_k |H_ab|² d omega)`` by the trapezoid rule over the band; the same integrand as
+    eqs. (26)–(27) without the factor ``6 Phi⁻¹(0.95)``, and the same accuracy rules: a vehicle is solved on a
+    grid built and verified for it, a transfer is refused unless its grid resolves the response.
 
     Parameters
     ----------
-    transfer : PointTransfer
-        Solved on a grid that has the band edges as nodes.
+    model : Vehicle or PointTransfer
+        A vehicle, or a transfer solved on a grid that has the band edges as nodes.
     speed_kmh : float or array
         Running speed(s) [km/h].
     track : {"low", "high"}
@@ -627,6 +803,13 @@ def weighted_sigma(
     -------
     ndarray, shape speed.shape + (3,)
 
+    Raises
+    ------
+    TypeError
+        For a model that is neither a Vehicle nor a PointTransfer, or a band that is not a pair.
+    ValueError
+        For a bad band, speed or track, an undamped mode, or a transfer whose grid does not resolve the response.
+
     Examples
     --------
     >>> import numpy as np, railride as rr
@@ -637,10 +820,9 @@ def weighted_sigma(
     >>> bool(np.isclose(6 * norm.ppf(0.95) * s[0], rr.comfort_index(tr, 250.0).C))
     True
     """
-    from railride.response import band_weights
-
-    w = band_weights(transfer.f_hz, *band_hz) * rr.weighting_gain(transfer.f_hz, "ab") ** 2
-    return np.sqrt(rr.acceleration_psd(transfer, speed_kmh, track) @ w / np.pi)
+    speeds = _checks.speed_kmh(speed_kmh)
+    _, ms, _ = _weighted_mean_square(model, speeds, track, band_hz, "the weighted rms")
+    return np.sqrt(ms).reshape(speeds.shape + (3,))
 
 
 @dataclass(frozen=True)
@@ -671,7 +853,7 @@ class WindowStatistics:
 
 
 def window_statistics(
-    transfer: rr.PointTransfer,
+    model: rr.Vehicle | rr.PointTransfer,
     speed_kmh: ArrayLike,
     track: str = "low",
     *,
@@ -691,10 +873,15 @@ def window_statistics(
     the square root of the narrow spread of an average over many periods, not
     like one instantaneous Gaussian value.
 
+    It describes one window; the spread of ``N_MV`` over records also depends on how neighbouring windows
+    are correlated (for a lightly damped vehicle, strongly): that is what
+    :attr:`StandardComfort.spread` predicts.
+
     Parameters
     ----------
-    transfer : PointTransfer
-        Solved on a grid that has the band edges as nodes.
+    model : Vehicle or PointTransfer
+        A vehicle (solved on a grid built and verified for it), or a transfer solved on a grid that has the
+        band edges as nodes and resolves the response (checked).
     speed_kmh : float or array
         Running speed(s) [km/h].
     track : {"low", "high"}
@@ -713,29 +900,36 @@ def window_statistics(
 
     Raises
     ------
+    TypeError
+        For a model that is neither a Vehicle nor a PointTransfer, or a number of the wrong type.
     ValueError
-        For an invalid band, window, quantile, speed or track.
+        For an invalid band, window, quantile, speed or track, an undamped mode, or an unresolved grid.
 
     Examples
     --------
     >>> import numpy as np, railride as rr
     >>> from railride.standard import window_statistics
-    >>> tr = rr.point_transfer(rr.PAPER_VEHICLE, np.linspace(0.5, 20.0, 1951))
-    >>> w = window_statistics(tr, 250.0, band_hz=(0.5, 20.0))
+    >>> w = window_statistics(rr.PAPER_VEHICLE, 250.0, band_hz=(0.5, 20.0))
     >>> bool(np.all((1.0 < w.p95_over_sigma) & (w.p95_over_sigma < 1.645)))
     True
     """
-    from railride.response import band_weights
-
     t_w = positive_scalar("window_s", window_s, "s")
-    qq = float(q)
+    qq = _checks.scalar("q", q, "")
     if not 0 < qq < 1:
         raise ValueError(f"q must be between 0 and 1, got {q!r}")
+    speeds = _checks.speed_kmh(speed_kmh)
+    transfer, _, band = _weighted_mean_square(model, speeds, track, band_hz, "the window statistics")
     f = transfer.f_hz
-    w = band_weights(f, *band_hz) * rr.weighting_gain(f, "ab") ** 2 / np.pi  # per rad/s -> one-sided, with d omega
-    psd = rr.acceleration_psd(transfer, speed_kmh, track) * w  # (..., 3, n_f): sigma² = sum over f
+    from railride.response import band_weights
+
+    _checks.evaluations(speeds.size, f.size * 4, "the window statistics")
+    w = band_weights(f, *band) * _wab2(f) / np.pi  # per rad/s -> one-sided, with d omega
+    psd = rr.acceleration_psd(transfer, speeds, track) * w  # (..., 3, n_f): sigma² = sum over f
     tau = np.linspace(0.0, t_w, 1001)
-    r = psd @ np.cos(2 * np.pi * np.outer(f, tau))  # (..., 3, n_tau): R(tau)
+    block = max(1, 2**22 // tau.size)  # frequency nodes per cosine table (at most 32 MB)
+    r = sum(
+        psd[..., i : i + block] @ np.cos(2 * np.pi * np.outer(f[i : i + block], tau)) for i in range(0, f.size, block)
+    )  # (..., 3, n_tau): R(tau)
     var = 4.0 / t_w * np.trapezoid((1 - tau / t_w) * r**2, tau, axis=-1)
     ms = r[..., 0]
     k = ms**2 / var
@@ -745,7 +939,7 @@ def window_statistics(
 # --------------------------------------------------------------------------- the index
 @dataclass(frozen=True)
 class StandardComfort:
-    """EN 12299 partial vertical index by the standard method, per speed and realisation.
+    """EN 12299 partial vertical index by the standard method, per speed and realisation, with its uncertainty.
 
     Shapes: ``S`` is the shape of ``speed_kmh`` (``()`` for one speed), ``R`` the
     number of realisations, ``W`` the number of 5-s windows.
@@ -755,16 +949,26 @@ class StandardComfort:
     speed_kmh : float or ndarray, shape S
     C, B1, B2 : ndarray, shape S + (R,)
         ``N_MV = 6 a_P95`` at each point.
+    spread : ndarray, shape S + (3,)
+        The sampling uncertainty of one record's N_MV at C, B1, B2: its standard deviation over track
+        realisations, predicted from the spectrum (:data:`SPREAD_RECORDS` records of the weighted acceleration
+        synthesised from its line spectrum, the same model as the record; see :func:`standard_comfort_index`).
     rms_5s : ndarray, shape S + (R, 3, W)
         The 5-s rms values of the weighted acceleration [m/s²], points C, B1, B2.
     rms : ndarray, shape S + (R, 3)
-        RMS of the weighted acceleration over the whole record [m/s²].
+        RMS of the weighted acceleration over the whole zone [m/s²].
     sigma : ndarray, shape S + (3,)
-        The spectral rms over the same band as the synthesis, ``band_hz`` [m/s²]:
-        the like-for-like check of ``rms``.
+        The spectral rms over the same band as the synthesis, ``band_hz``: the sum over the record's spectral
+        lines of the weighted PSD, i.e. the expected rms of the record [m/s²], the like-for-like check of ``rms``
+        (for a track of ``sections``, its overall rms).
     band_hz : tuple of float
         Band of the synthesised track, first to last spectral line [Hz].
     track, seed, duration_s, fs_hz : as given
+    synthesis_s : float
+        Period of the synthesised track [s]: ``duration_s``, or a multiple of it when the lines ``1 / duration_s``
+        apart were too coarse for a sharp resonance (the zone is then the first ``duration_s`` of it).
+    sections : tuple of float or None
+        Relative amplitudes of the track sections (a non-stationary track), or ``None`` (stationary).
     weighting_error : float
         Largest gain error of the digital ``W_ab`` over 0.4–20 Hz.
 
@@ -773,14 +977,15 @@ class StandardComfort:
     >>> import railride as rr
     >>> from railride.standard import standard_comfort_index
     >>> res = standard_comfort_index(rr.PAPER_VEHICLE, 100.0, duration_s=10.0)
-    >>> res.rms.shape, res.sigma.shape
-    ((1, 3), (3,))
+    >>> res.rms.shape, res.sigma.shape, res.spread.shape
+    ((1, 3), (3,), (3,))
     """
 
     speed_kmh: float | NDArray[np.float64]
     C: NDArray[np.float64]
     B1: NDArray[np.float64]
     B2: NDArray[np.float64]
+    spread: NDArray[np.float64]
     rms_5s: NDArray[np.float64]
     rms: NDArray[np.float64]
     sigma: NDArray[np.float64]
@@ -789,6 +994,8 @@ class StandardComfort:
     seed: int
     duration_s: float
     fs_hz: float
+    synthesis_s: float
+    sections: tuple[float, ...] | None
     weighting_error: float
 
     def as_dict(self) -> dict[str, float | list[float]]:
@@ -812,14 +1019,95 @@ class StandardComfort:
             out[k] = (v[..., 0] if v.shape[-1] == 1 else v).tolist()
         return out
 
+    def spread_dict(self) -> dict[str, float | list[float]]:
+        """``{"C": …, "B1": …, "B2": …}``: the predicted standard deviation of one record's N_MV (for JSON).
+
+        Returns
+        -------
+        dict
+            A number per point for one speed, a list for several.
+
+        Examples
+        --------
+        >>> import railride as rr
+        >>> from railride.standard import standard_comfort_index
+        >>> sd = standard_comfort_index(rr.PAPER_VEHICLE, 100.0, duration_s=60.0).spread_dict()
+        >>> all(0 < sd[k] < 0.5 for k in ("C", "B1", "B2"))
+        True
+        """
+        return {k: np.asarray(self.spread[..., j]).tolist() for j, k in enumerate(rr.POINTS)}
+
+    @property
+    def p95_over_sigma(self) -> NDArray[np.float64]:
+        """``a_P95 / sigma`` per speed, realisation and point, shape S + (R, 3): about 1.23 on a stationary track.
+
+        Examples
+        --------
+        >>> import railride as rr
+        >>> from railride.standard import standard_comfort_index
+        >>> r = standard_comfort_index(rr.PAPER_VEHICLE, 250.0)
+        >>> bool(1.1 < r.p95_over_sigma.mean() < 1.4)
+        True
+        """
+        n_mv = np.stack([np.asarray(getattr(self, k)) for k in rr.POINTS], axis=-1)  # S + (R, 3)
+        return n_mv / 6.0 / np.asarray(self.sigma)[..., None, :]
+
 
 def _progress(iterable, total: int, progress: bool | None):
-    show = (total > 1 and sys.stderr.isatty()) if progress is None else bool(progress)
-    if not show:
+    tty = sys.stderr is not None and sys.stderr.isatty()
+    show = (total > 1 and tty) if progress is None else progress
+    if not show or sys.stderr is None:
         return iterable
     from tqdm import tqdm
 
     return tqdm(iterable, total=total, desc="standard method", unit="speed", file=sys.stderr)
+
+
+def _point_positions(vehicle: rr.Vehicle) -> NDArray[np.float64]:
+    """Positions of C, B1, B2 ahead of the carbody centre [m]."""
+    return np.array([0.0, vehicle.a_c, -vehicle.a_c])
+
+
+def _spread(
+    line_ms: NDArray[np.float64],
+    synthesis_s: float,
+    zone_s: float,
+    f_max_hz: float,
+    fs_hz: float,
+    seed: int,
+    random_amplitudes: bool,
+    envelope: Callable[[NDArray[np.float64]], NDArray[np.float64]] | None,
+) -> NDArray[np.float64]:
+    """Standard deviation of ``6 a_P95`` over :data:`SPREAD_RECORDS` records of the weighted acceleration itself.
+
+    ``line_ms`` (3, L) is the mean square each spectral line ``k / synthesis_s`` adds to the weighted
+    acceleration at C, B1, B2 (``2 G |H_ab omega² H_k|² / synthesis_s``). Each record draws its lines like the
+    track (seeds ``[seed, r, 1]``, independent of the realisations ``[seed, r]``), is synthesised by one inverse
+    FFT per point, sampled at 4 ``f_max`` (whole samples per window: the mean square of a window of a signal
+    band-limited to ``f_max`` needs no more) unless ``fs_hz`` is lower, multiplied by ``envelope(t)`` (3, n) for a
+    track of sections, and analysed over the zone as the time-domain record is.
+    """
+    per_window = int(np.ceil(4 * f_max_hz * WINDOW_S - 1e-9))
+    fs = min(fs_hz, per_window / WINDOW_S)
+    n = int(round(synthesis_s * fs))
+    zone = int(round(zone_s * fs))
+    n_lines = line_ms.shape[-1]
+    amp = np.sqrt(2.0 * line_ms) * n / 2  # a line Re(c e^{i w t}) of mean square |c|² / 2 is the bin n c / 2
+    scale = None if envelope is None else envelope(np.arange(n) / fs)
+    values = np.empty((SPREAD_RECORDS, 3))
+    spec = np.zeros((3, n // 2 + 1), dtype=complex)
+    for r in range(SPREAD_RECORDS):
+        rng = np.random.default_rng([seed, r, 1])
+        if random_amplitudes:
+            u = (rng.standard_normal(n_lines) + 1j * rng.standard_normal(n_lines)) / np.sqrt(2.0)  # E|u|² = 1
+        else:
+            u = np.exp(2j * np.pi * rng.random(n_lines))
+        spec[:, 1 : n_lines + 1] = amp * u
+        a = np.fft.irfft(spec, n=n, axis=-1)
+        if scale is not None:
+            a *= scale
+        values[r] = 6.0 * percentile_95(window_rms(a[:, :zone], fs))
+    return values.std(axis=0, ddof=1)
 
 
 def standard_comfort_index(
@@ -833,6 +1121,7 @@ def standard_comfort_index(
     fs_hz: float = 400.0,
     f_max_hz: float = 40.0,
     random_amplitudes: bool = True,
+    sections: Sequence[float] | None = None,
     progress: bool | None = None,
 ) -> StandardComfort:
     """Partial vertical comfort index ``N_MV = 6 a_P95`` at C, B1, B2 by the EN 12299 standard method.
@@ -841,6 +1130,29 @@ def standard_comfort_index(
     weighted signal counts (the synthesised band is ``1/T`` to ``f_max_hz``; the
     paper integrates 0.5–10 Hz at C and 0.5–20 Hz at B1, B2), and the 95th
     percentile is that of the 5-s rms values, not ``Phi⁻¹(0.95)`` times the rms.
+
+    **The rules of the other methods.** The vehicle must be accepted as for
+    :func:`railride.comfort_index` (every mode damped above 0.001, refused in the same words). The record is
+    periodic, so its track is a line spectrum ``k / T``: those lines are the grid of the record's spectrum and
+    must pass the rules of every comfort grid (:func:`railride.response.grid_problem`: 4 lines across the
+    half-power width of every resonance above the weighting's 0.4 Hz corner, 4 per ripple period of the
+    wheelset delays). If they are too far apart, the track is synthesised over 2, 4, … times the zone and the
+    zone is its first ``duration_s`` (:attr:`StandardComfort.synthesis_s`); the Table 1 vehicle needs none of it.
+
+    **Its uncertainty.** One record's N_MV is random: it depends on the track realisation. With the value,
+    :attr:`StandardComfort.spread` gives its standard deviation over realisations, predicted by synthesising
+    :data:`SPREAD_RECORDS` records of the weighted acceleration directly from its line spectrum (the same
+    Gaussian model, in the frequency domain, some 20 times cheaper than the vehicle simulation) and taking the
+    spread of their ``6 a_P95``. This keeps what a formula for one window (:func:`window_statistics`, Gamma
+    distributed window mean squares) leaves out: neighbouring 5-s windows are correlated, strongly for a lightly
+    damped vehicle, where the independent-window prediction falls to about half the observed spread. The tests
+    compare the prediction with the spread over seeds 0–9.
+
+    **A non-stationary track.** ``sections`` divides the zone into equal sections of different quality
+    (:func:`section_envelope`, scaled to the track's overall rms): the 5-s rms values then follow the sections
+    and ``a_P95 / sigma`` rises above its stationary value of about 1.23, as EN 12299's percentile is meant to
+    catch. For the spread the sections multiply the weighted acceleration at each point (C, B1, B2 at
+    ``0, ±a_c``): a quasi-static approximation, close when a transition is long against the wheelbase.
 
     Parameters
     ----------
@@ -862,6 +1174,8 @@ def standard_comfort_index(
         Sample rate and highest synthesised frequency [Hz].
     random_amplitudes : bool
         Gaussian line amplitudes (True) or random phases only (False).
+    sections : sequence of float, optional
+        Relative amplitudes of equal sections of the zone (a non-stationary track); ``None``: stationary.
     progress : bool or None
         Show a tqdm progress bar over the speeds; ``None``: only for several
         speeds and when stderr is a terminal.
@@ -872,12 +1186,15 @@ def standard_comfort_index(
 
     Raises
     ------
+    TypeError
+        For a vehicle that is not a ``Vehicle``, or an argument of the wrong type (a bool, string, ``Decimal``
+        or ``None`` for a number; a float or bool seed; a string for a flag).
     ValueError
-        For a vehicle that is not a ``Vehicle``, a speed that is not finite and
-        positive, an unknown track, a seed that is not a non-negative whole
-        number, a duration below 5 s or not a whole number of 5-s windows, a number
-        of realisations outside 1–1000, or a sample rate too low for the digital
-        weighting (see :func:`digital_weighting`).
+        For a vehicle the comfort index refuses (an undamped mode), a speed out of range, an unknown track,
+        a seed that is negative, a duration below 5 s or not a whole number of 5-s windows, a number of
+        realisations outside 1–1000, a sample rate too low for the digital weighting (see
+        :func:`digital_weighting`), or a call beyond the memory budget (:data:`MAX_RECORD_SAMPLES` per record,
+        :data:`MAX_TOTAL_SAMPLES` in all).
 
     Examples
     --------
@@ -887,15 +1204,16 @@ def standard_comfort_index(
     >>> res.C.shape, res.rms_5s.shape
     ((1,), (1, 3, 12))
     """
-    if not isinstance(vehicle, rr.Vehicle):
-        raise ValueError(f"vehicle must be a Vehicle, got {type(vehicle).__name__}")
-    speeds = np.asarray(speed_kmh, dtype=float) if not isinstance(speed_kmh, str) else speed_kmh
-    if isinstance(speeds, str) or speeds.ndim > 1:
-        raise ValueError(f"speed_kmh must be a number or a one-dimensional array, got {speed_kmh!r}")
-    speed_ms(speeds)  # validates
+    vehicle = accepted_vehicle(vehicle)
+    speeds = _checks.speed_kmh(speed_kmh)
+    if speeds.ndim > 1:
+        raise ValueError(f"speed_kmh must be a number or a one-dimensional array, got shape {speeds.shape}")
     track_coefficient(track)
-    seed = _whole("seed", seed, 0)
-    n_real = _whole("n_realisations", n_realisations, 1, 1000)
+    seed = whole_number("seed", seed, (0, MAX_SEED))
+    n_real = whole_number("n_realisations", n_realisations, (1, 1000))
+    random_amplitudes = flag("random_amplitudes", random_amplitudes)
+    if progress is not None:
+        progress = flag("progress", progress)
     dur, fs, n = _record_samples(duration_s, fs_hz)
     if dur < WINDOW_S - 1e-9:
         raise ValueError(f"duration_s must be at least {WINDOW_S:g} s (one window), got {dur!r}")
@@ -904,14 +1222,23 @@ def standard_comfort_index(
             f"duration_s must be a whole number of {WINDOW_S:g}-s windows, got {dur!r} s "
             "(EN 12299 uses no partial window)"
         )
-    weighting = digital_weighting(fs)
-    model = discrete_vehicle(vehicle, fs)
-    flat = np.atleast_1d(speeds)
     n_win = int(round(dur / WINDOW_S))
+    amps = _checked_sections(sections, n_win)
+    fmax = positive_scalar("f_max_hz", f_max_hz, "Hz")
+    weighting = digital_weighting(fs)
+    flat = np.atleast_1d(speeds)
+    synthesis, line_ms, ms = _synthesis_period(vehicle, flat, track, dur, fs, fmax, n_real)
+    model = discrete_vehicle(vehicle, fs)
     rms5 = np.empty((flat.size, n_real, 3, n_win))
     rms = np.empty((flat.size, n_real, 3))
-    band = None
+    spread = np.empty((flat.size, 3))
+    positions = _point_positions(vehicle)
     for i in _progress(range(flat.size), flat.size, progress):
+        v = float(flat[i]) * _checks.KMH
+
+        def envelope(t: NDArray[np.float64], v: float = v) -> NDArray[np.float64]:
+            return section_envelope(v * t + positions[:, None], amps, v * dur)[0]  # at C, B1, B2
+
         for r in range(n_real):
             inputs = wheelset_inputs(
                 vehicle,
@@ -919,38 +1246,86 @@ def standard_comfort_index(
                 track,
                 seed=seed,
                 realisation=r,
-                duration_s=dur,
+                duration_s=synthesis,
                 fs_hz=fs,
-                f_max_hz=f_max_hz,
+                f_max_hz=fmax,
                 random_amplitudes=random_amplitudes,
+                sections=amps,
+                zone_s=dur,
             )
-            aw = apply_weighting(carbody_acceleration(model, inputs), weighting)
+            aw = apply_weighting(carbody_acceleration(model, inputs), weighting)[:, :n]  # the zone
             rms5[i, r] = window_rms(aw, fs)
             rms[i, r] = np.sqrt(np.mean(aw**2, axis=-1))
-            band = (float(inputs.f_hz[0]), float(inputs.f_hz[-1]))
-    assert band is not None
-    grid = _sigma_grid(band)
-    sigma = weighted_sigma(rr.point_transfer(vehicle, grid), flat, track, band_hz=band)
+        spread[i] = _spread(
+            line_ms[i], synthesis, dur, fmax, fs, seed, random_amplitudes, None if amps is None else envelope
+        )
     n_mv = 6.0 * percentile_95(rms5)  # (speeds, R, 3)
     shape = speeds.shape
     values = {k: n_mv[:, :, j].reshape(*shape, n_real) for j, k in enumerate(rr.POINTS)}
+    k_lines = _line_count(synthesis, fmax)
     return StandardComfort(
         speed_kmh=float(speeds) if speeds.ndim == 0 else speeds,
+        spread=spread.reshape(*shape, 3),
         rms_5s=rms5.reshape(*shape, n_real, 3, n_win),
         rms=rms.reshape(*shape, n_real, 3),
-        sigma=sigma.reshape(*shape, 3),
-        band_hz=band,
+        sigma=np.sqrt(ms).reshape(*shape, 3),
+        band_hz=(1.0 / synthesis, k_lines / synthesis),
         track=track,
         seed=seed,
         duration_s=dur,
         fs_hz=fs,
+        synthesis_s=synthesis,
+        sections=amps,
         weighting_error=weighting.max_gain_error,
         **values,
     )
 
 
-def _sigma_grid(band: tuple[float, float], df_hz: float = 0.01) -> NDArray[np.float64]:
-    """A grid over ``band`` with both edges as nodes and steps of at most ``df_hz`` (fine enough for the
-    2 % bending peak, half-width 0.16 Hz)."""
-    lo, hi = band
-    return np.linspace(lo, hi, int(np.ceil((hi - lo) / df_hz)) + 1)
+def _synthesis_period(
+    vehicle: rr.Vehicle, speeds: NDArray[np.float64], track: str, dur: float, fs: float, fmax: float, n_real: int
+) -> tuple[float, NDArray[np.float64], NDArray[np.float64]]:
+    """The shortest period ``m · dur`` (m = 1, 2, 4, …) whose spectral lines resolve the weighted response.
+
+    The lines ``k / (m dur)`` are the grid of the record's spectrum: they must pass the a-priori rules of every
+    integrating grid (:func:`railride.response.grid_problem`: every resonance of the band from the weighting's
+    high-pass corner ``f1`` to ``f_max`` spans 4 lines across its half-power width, the wheelset-delay ripple 4
+    lines per period). Every size is checked against the budget before it is allocated. Returns the period, the
+    mean square each line adds at each speed and point, shape (S, 3, L), and their sum, (S, 3).
+    """
+    resonances = modal_resonances(vehicle)
+    delay = 1.0 / (2 * (vehicle.a_c + vehicle.a_b))
+    bands = [(min(rr.EN12299_WB.f1, fmax / 2), fmax)] * 3
+    m, problem = 1, None
+    while True:
+        synthesis = m * dur
+        n_lines = _line_count(synthesis, fmax)
+        if n_lines < 1:
+            raise ValueError(f"duration_s = {dur!r} s holds no spectral line up to f_max_hz = {fmax!r} Hz")
+        samples = synthesis * fs
+        total = samples * speeds.size * n_real
+        if m == 1 and n_lines > _checks.MAX_NODES:
+            raise ValueError(
+                f"duration_s * f_max_hz = {n_lines} spectral lines, more than the {_checks.MAX_NODES} one solve may "
+                "use (memory and time budget); use a shorter zone or a lower f_max_hz"
+            )
+        if total > MAX_TOTAL_SAMPLES:
+            longer = "" if m == 1 else f" (the track is {synthesis:g} s long: with one of {dur:g} s {problem})"
+            raise ValueError(
+                f"{speeds.size} speeds x {n_real} records of {synthesis:g} s at {fs:g} Hz is {total:.3g} samples"
+                f"{longer}, more than the {MAX_TOTAL_SAMPLES} one call may simulate (memory and time budget); use "
+                "fewer speeds or records per call"
+            )
+        if samples > MAX_RECORD_SAMPLES or n_lines > _checks.MAX_NODES:
+            raise ValueError(
+                f"the standard method: with a track of {synthesis / 2:g} s {problem}, and a longer track would "
+                f"exceed the {MAX_RECORD_SAMPLES} samples one record may hold (memory budget)"
+            )
+        f = np.arange(1, n_lines + 1) / synthesis
+        problem = grid_problem(f, resonances, delay, speeds, bands)
+        if problem is None:
+            break
+        m *= 2
+    _checks.evaluations(speeds.size, n_lines, "the standard method's line spectrum")
+    line_psd = rr.acceleration_psd(rr.point_transfer(vehicle, f), speeds, track) * _wab2(f)  # (S, 3, L)
+    line_ms = 2.0 * line_psd / synthesis  # one-sided 2 G per Hz, times the line spacing
+    return synthesis, line_ms, line_ms.sum(axis=-1)

@@ -530,10 +530,27 @@ def _read_limited(path: Path) -> bytes:
     with os.fdopen(fd, "rb") as fh:
         if not stat.S_ISREG(os.fstat(fh.fileno()).st_mode):
             raise ValueError(f"vehicle file {where} is not a regular file")
-        data = fh.read(MAX_FILE_BYTES + 1)
+        try:
+            data = fh.read(MAX_FILE_BYTES + 1)
+        except OSError as exc:  # e.g. /proc/self/mem: a "regular file" whose read fails
+            raise ValueError(f"cannot read vehicle file {where}: {exc.strerror or exc}") from None
     if len(data) > MAX_FILE_BYTES:
         raise ValueError(f"vehicle file {where} is larger than the {MAX_FILE_BYTES} byte limit")
     return data
+
+
+class _DuplicateKey(Exception):
+    """A JSON object names a key twice (the TOML parser refuses this itself)."""
+
+
+def _unique_keys(pairs: list[tuple[str, Any]]) -> dict[str, Any]:
+    """``object_pairs_hook`` of :func:`json.loads`: the object as a dict, refusing a key given twice."""
+    out: dict[str, Any] = {}
+    for key, value in pairs:
+        if key in out:
+            raise _DuplicateKey(key)
+        out[key] = value
+    return out
 
 
 def load_overrides(path: str | Path) -> dict[str, Any]:
@@ -559,9 +576,10 @@ def load_overrides(path: str | Path) -> dict[str, Any]:
     TypeError
         If ``path`` is not a string or a path.
     ValueError
-        Naming the file and the problem (missing, too large, not a regular
-        file, not UTF-8, not valid, nested too deeply, a number too long, not a
-        table); no message is longer than 300 characters.
+        Naming the file and the problem (missing, unreadable, too large, not a
+        regular file, not UTF-8, not valid, a key given twice, nested too deeply,
+        a number too long, not a table) and, for a read failure, the system's
+        reason; no message is longer than 300 characters.
 
     Examples
     --------
@@ -585,7 +603,11 @@ def load_overrides(path: str | Path) -> dict[str, Any]:
     except UnicodeDecodeError as exc:
         raise ValueError(f"vehicle file {where} is not UTF-8 text (byte {exc.start})") from None
     try:
-        data = json.loads(text) if suffix == ".json" else tomllib.loads(text)
+        data = json.loads(text, object_pairs_hook=_unique_keys) if suffix == ".json" else tomllib.loads(text)
+    except _DuplicateKey as exc:
+        raise ValueError(
+            short(f"vehicle file {where}: key {exc.args[0]!r} is given twice (only one value can hold)", MESSAGE_LIMIT)
+        ) from None
     except RecursionError:
         raise ValueError(f"vehicle file {where} is nested too deeply to be a table of parameters") from None
     except (ValueError, tomllib.TOMLDecodeError) as exc:  # JSONDecodeError, TOMLDecodeError, too many digits

@@ -19,7 +19,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from scipy import signal
 
-from railride._checks import band, frequency, positive_scalar
+from railride._checks import band, frequency, positive_scalar, show
 
 __all__ = [
     "WeightingConstants",
@@ -29,6 +29,7 @@ __all__ = [
     "weighting_wb",
     "weighting_wab",
     "weighting_gain",
+    "second_order_factor",
     "GainPeak",
     "gain_peak",
 ]
@@ -124,10 +125,39 @@ PAPER_LITERAL_WB = WeightingConstants(q_lowpass=EN12299_WB.q2)
 Not the standard (see :class:`WeightingConstants`); kept to show how little the erratum matters."""
 
 
-def _quad(f_hz: float, q: float) -> NDArray[np.float64]:
-    """Coefficients of ``s² + (2π f / q) s + (2π f)²``."""
-    w = 2 * np.pi * f_hz
-    return np.array([1.0, w / q, w**2])
+def second_order_factor(f_hz: float, q: float) -> NDArray[np.float64]:
+    """Coefficients of the second-order factor ``s² + (2π f / q) s + (2π f)²`` of eqs. (20)–(21).
+
+    The building block of :func:`weighting_wa` and :func:`weighting_wb` (and of the digital weighting of
+    :mod:`railride.standard`, which factors the same polynomials into poles and zeros).
+
+    Parameters
+    ----------
+    f_hz : float
+        Corner frequency ``f`` [Hz], > 0.
+    q : float
+        Quality factor, > 0.
+
+    Returns
+    -------
+    ndarray, shape (3,)
+        ``[1, 2π f / q, (2π f)²]``, highest power first (:func:`numpy.polyval` order).
+
+    Raises
+    ------
+    TypeError
+        If ``f_hz`` or ``q`` is not one real number.
+    ValueError
+        If either is not finite and > 0.
+
+    Examples
+    --------
+    >>> c = second_order_factor(1.0, 0.5)
+    >>> bool(np.allclose(c, [1.0, 4 * np.pi, 4 * np.pi**2]))
+    True
+    """
+    w = 2 * np.pi * positive_scalar("f_hz", f_hz, "Hz")
+    return np.array([1.0, w / positive_scalar("q", q, ""), w**2])
 
 
 def weighting_wa(c: WeightingConstants = EN12299_WB) -> signal.TransferFunction:
@@ -149,7 +179,7 @@ def weighting_wa(c: WeightingConstants = EN12299_WB) -> signal.TransferFunction:
     4
     """
     num = np.array([(2 * np.pi * c.f2) ** 2, 0.0, 0.0])
-    den = np.polymul(_quad(c.f1, c.q1), _quad(c.f2, c.lowpass_q))
+    den = np.polymul(second_order_factor(c.f1, c.q1), second_order_factor(c.f2, c.lowpass_q))
     return signal.TransferFunction(num, den)
 
 
@@ -171,8 +201,8 @@ def weighting_wb(c: WeightingConstants = EN12299_WB) -> signal.TransferFunction:
     0.4
     """
     gain = 2 * np.pi * c.k * c.f4**2 * c.f6**2 / (c.f3 * c.f5**2)
-    num = gain * np.polymul([1.0, 2 * np.pi * c.f3], _quad(c.f5, c.q3))
-    den = np.polymul(_quad(c.f4, c.q2), _quad(c.f6, c.q4))
+    num = gain * np.polymul([1.0, 2 * np.pi * c.f3], second_order_factor(c.f5, c.q3))
+    den = np.polymul(second_order_factor(c.f4, c.q2), second_order_factor(c.f6, c.q4))
     return signal.TransferFunction(num, den)
 
 
@@ -217,7 +247,7 @@ def weighting_gain(f_hz: ArrayLike, which: str = "ab", c: WeightingConstants = E
     Raises
     ------
     TypeError
-        If ``c`` is not a ``WeightingConstants`` or ``f_hz`` not real numbers.
+        If ``c`` is not a ``WeightingConstants``, ``which`` not a string or ``f_hz`` not real numbers.
     ValueError
         For an unknown ``which`` or a frequency that is empty, not finite or out of range.
 
@@ -227,8 +257,10 @@ def weighting_gain(f_hz: ArrayLike, which: str = "ab", c: WeightingConstants = E
     0.63
     """
     filters = {"a": weighting_wa, "b": weighting_wb, "ab": weighting_wab}
-    if not isinstance(which, str) or which not in filters:
-        raise ValueError(f"unknown weighting {which!r}; expected one of 'a', 'b', 'ab'")
+    if not isinstance(which, str):
+        raise TypeError(f"which must be a string, one of 'a', 'b', 'ab', got {type(which).__name__} {show(which)}")
+    if which not in filters:
+        raise ValueError(f"unknown weighting {show(which)}; expected one of 'a', 'b', 'ab'")
     if not isinstance(c, WeightingConstants):
         raise TypeError(f"c must be a WeightingConstants, got {type(c).__name__}")
     f = frequency("f_hz", f_hz)

@@ -50,7 +50,7 @@ def test_text_output_names_the_method():
 @pytest.mark.parametrize(
     ("args", "message"),
     [
-        (["--method", "standard", "--seed", "-1"], "seed must be >= 0"),
+        (["--method", "standard", "--seed", "-1"], "seed must be a whole number from 0"),
         (["--method", "standard", "--seed", "x"], "invalid int value"),
         (["--seed", "3"], "--seed applies to --method standard only"),
         (["--index", "sperling", "--method", "standard"], "takes no --method"),

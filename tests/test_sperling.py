@@ -80,7 +80,7 @@ def test_bad_spectra_are_refused(args, message):
 
 
 def test_bad_models_and_bands_are_refused():
-    with pytest.raises(ValueError, match="model must be"):
+    with pytest.raises(TypeError, match="model must be"):
         sperling_index("vehicle", 100.0)
     with pytest.raises(ValueError, match="lower edge < upper edge"):
         sperling_index(rr.PAPER_VEHICLE, 100.0, band_hz=(30.0, 0.5))
@@ -94,5 +94,5 @@ def test_a_vehicle_with_an_undamped_mode_is_refused_not_given_a_grid_dependent_i
     # vertical dampers at zero leave the carbody bounce damped only by the longitudinal links (zeta ~ 5e-5):
     # its resonance is unbounded, so W_z would only measure the grid
     undamped = rr.PAPER_VEHICLE.replace(secondary_vertical_damping=0.0, primary_vertical_damping=0.0)
-    with pytest.raises(ValueError, match=r"mode 'carbody bounce' .* is undamped .* Sperling's W_z is unbounded"):
+    with pytest.raises(ValueError, match=r"mode 'carbody bounce' .* is undamped .* the comfort index is unbounded"):
         sperling_index(undamped, 250.0)

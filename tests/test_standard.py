@@ -1,5 +1,7 @@
 """The EN 12299 standard method in the time domain: integrator, digital weighting, statistics, index."""
 
+from decimal import Decimal
+
 import numpy as np
 import pytest
 from scipy import signal
@@ -171,13 +173,11 @@ def test_standard_index_lies_below_the_gaussian_shortcut():
 @pytest.mark.parametrize(
     ("kwargs", "message"),
     [
-        ({"seed": -1}, "seed must be >= 0"),
-        ({"seed": 1.5}, "seed must be a whole number"),
-        ({"seed": True}, "seed must be a whole number"),
+        ({"seed": -1}, "seed must be a whole number from 0 to"),
         ({"duration_s": 4.0}, "at least 5 s"),
         ({"duration_s": 12.0}, "whole number of 5-s windows"),
         ({"duration_s": float("nan")}, "duration_s must be finite"),
-        ({"n_realisations": 0}, "n_realisations must be from 1 to 1000"),
+        ({"n_realisations": 0}, "n_realisations must be a whole number from 1 to 1000"),
         ({"fs_hz": 150.0}, "fs_hz must be above"),
         ({"f_max_hz": 300.0}, "below the Nyquist"),
     ],
@@ -185,6 +185,42 @@ def test_standard_index_lies_below_the_gaussian_shortcut():
 def test_bad_inputs_are_refused_with_the_rule(kwargs, message):
     with pytest.raises(ValueError, match=message):
         st.standard_comfort_index(V, 100.0, **{"duration_s": 10.0, **kwargs})
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "message"),
+    [
+        ({"seed": 1.5}, "seed must be a whole number"),
+        ({"seed": 1.0}, "seed must be a whole number"),
+        ({"seed": True}, "seed must be a whole number"),
+        ({"n_realisations": 2.0}, "n_realisations must be a whole number"),
+        ({"random_amplitudes": "no"}, "random_amplitudes must be True or False"),
+        ({"random_amplitudes": 0}, "random_amplitudes must be True or False"),
+        ({"progress": "yes"}, "progress must be True or False"),
+        ({"duration_s": "300"}, "duration_s must be a single real number"),
+        ({"duration_s": True}, "duration_s must be a single real number"),
+    ],
+)
+def test_arguments_of_the_wrong_type_are_a_type_error_naming_them(kwargs, message):
+    with pytest.raises(TypeError, match=message):
+        st.standard_comfort_index(V, 100.0, **{"duration_s": 10.0, **kwargs})
+
+
+@pytest.mark.parametrize(
+    "speed",
+    [True, np.bool_(True), Decimal("250"), "250", None, memoryview(b"x"), np.ma.masked_array([250.0], mask=[True])],
+)
+def test_a_speed_of_the_wrong_type_is_a_type_error_as_in_the_comfort_index(speed):
+    with pytest.raises(TypeError, match="speed_kmh"):
+        st.standard_comfort_index(V, speed, duration_s=10.0)
+    with pytest.raises(TypeError, match="speed_kmh"):
+        rr.comfort_index(V, speed)
+
+
+@pytest.mark.parametrize("vehicle", ["paper", None, {"carbody_mass": 34e3}, 42])
+def test_a_vehicle_that_is_not_a_vehicle_is_a_type_error(vehicle):
+    with pytest.raises(TypeError, match="vehicle must be a Vehicle"):
+        st.standard_comfort_index(vehicle, 100.0, duration_s=10.0)
 
 
 @pytest.mark.parametrize(("speed", "message"), [(-5.0, "speed_kmh"), (0.0, "speed_kmh"), ([[1.0, 2.0]], "one-dim")])

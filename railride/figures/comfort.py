@@ -16,15 +16,16 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from railride import paper
+from railride._checks import band, frequency_scalar, speed_kmh
 from railride.beam import mode_shape
 from railride.comfort import (
     COMFORT_SCALE,
     DEFAULT_BANDS_HZ,
     ComfortIndex,
-    _index_on_grid,
     comfort_category,
     comfort_grid,
     comfort_index,
+    index_on_grid,
 )
 from railride.figures.base import PaperFigure
 from railride.plotting import POINT_COLORS, paper_figure
@@ -539,12 +540,15 @@ def band_split_columns(
     ['0.5–2 Hz', '2–20 Hz', '0.5–20 Hz']
     """
     checked_vehicle("vehicle", vehicle)
-    lo, hi = float(band_hz[0]), float(band_hz[1])
-    split = float(split_hz)
+    if not isinstance(band_hz, (tuple, list)) or len(band_hz) != 2:
+        raise TypeError(f"band_hz must be a pair (lower, upper) in Hz, got {band_hz!r}")
+    lo, hi = band("band_hz", *band_hz)
+    split = frequency_scalar("split_hz", split_hz)
     if not lo < split < hi:
         raise ValueError(f"split_hz must lie strictly inside the band {lo:g}–{hi:g} Hz, got {split_hz!r}")
     parts = ((lo, split), (split, hi), (lo, hi))
-    grid = comfort_grid({"C": parts[0], "B1": parts[1], "B2": parts[2]})  # every edge a node
+    # every edge a node, and the grid comfort_index builds for this vehicle at this speed
+    grid = comfort_grid({"C": parts[0], "B1": parts[1], "B2": parts[2]}, vehicle=vehicle, speed_kmh=speed_kmh)
     transfer = point_transfer(vehicle, grid)
     rows = [comfort_index(transfer, speed_kmh, track, bands_hz={p: b for p in POINTS}) for b in parts]
     return {
@@ -747,10 +751,10 @@ def grid_convergence(
     if spacings.size < 2:
         raise ValueError("spacings_hz must hold at least two spacings to compare")
     spacings = np.sort(spacings)[::-1]
-    speeds = np.atleast_1d(np.asarray(speeds_kmh, dtype=float)).ravel()
+    speeds = np.atleast_1d(speed_kmh(speeds_kmh)).ravel()
     rows = []
     for df in spacings:
-        ci = _index_on_grid(point_transfer(vehicle, comfort_grid(df_hz=float(df))), speeds, track)
+        ci = index_on_grid(point_transfer(vehicle, comfort_grid(df_hz=float(df))), speeds, track)
         rows.append(np.stack([np.atleast_1d(getattr(ci, p)) for p in POINTS], axis=-1))
     return GridConvergence(spacings, speeds, track, np.array(rows))
 
@@ -879,7 +883,7 @@ def weighted_psd_data(
     _check_weighting(weighting)
     if np.ndim(speed_kmh) != 0:
         raise ValueError(f"speed_kmh must be a single speed, got {speed_kmh!r}")
-    f = comfort_grid(bands_hz)
+    f = comfort_grid(bands_hz, vehicle=vehicle, speed_kmh=speed_kmh, weighting=weighting)  # the grid N_MVZ uses
     psd = acceleration_psd(point_transfer(vehicle, f), speed_kmh, track)
     in_band = np.stack([band_weights(f, *bands_hz[p]) > 0 for p in POINTS])
     return WeightedPsdData(f, psd, weighting_gain(f, "ab", weighting) ** 2, in_band, float(speed_kmh), track)

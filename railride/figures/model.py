@@ -17,6 +17,8 @@ import numpy as np
 from numpy.typing import NDArray
 
 from railride import paper
+from railride._checks import speed_kmh as speed_kmh_checked
+from railride._checks import whole_number
 from railride.beam import bending_stiffness_for, mode_shape
 from railride.figures.base import PaperFigure
 from railride.modal import modes
@@ -684,8 +686,10 @@ def track_psd_data(speeds_kmh: Sequence[float] = (100.0, 250.0), n_points: int =
 
     Raises
     ------
+    TypeError
+        For a speed that is not a real number, or ``n_points`` that is not an int.
     ValueError
-        For a speed that is not finite and > 0, or ``n_points < 2``.
+        For a speed outside 1–600 km/h, or ``n_points < 2``.
 
     Examples
     --------
@@ -693,9 +697,8 @@ def track_psd_data(speeds_kmh: Sequence[float] = (100.0, 250.0), n_points: int =
     >>> sorted(d.spatial), d.speeds_kmh
     (['high', 'low'], (100.0, 250.0))
     """
-    if int(n_points) != n_points or n_points < 2:
-        raise ValueError(f"n_points must be an integer >= 2, got {n_points!r}")
-    speeds = tuple(float(s) for s in np.atleast_1d(np.asarray(speeds_kmh, dtype=float)))
+    n_points = whole_number("n_points", n_points, (2, 100_000))
+    speeds = tuple(float(s) for s in np.atleast_1d(speed_kmh_checked(speeds_kmh)))
     wavenumber = np.logspace(-3, 1, int(n_points))
     f_hz = np.logspace(-1, np.log10(50.0), int(n_points))
     tracks = tuple(TRACK_QUALITY)

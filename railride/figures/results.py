@@ -18,6 +18,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 from numpy.typing import NDArray
 
+from railride import _checks
 from railride.analysis import MinimaChain, local_minima, match_filtering_velocities, track_minima
 from railride.comfort import comfort_grid, comfort_index
 from railride.figures.base import PaperFigure
@@ -25,7 +26,7 @@ from railride.figures.filtering import mark_families
 from railride.geometric import FilterFamily, filtering_family, filtering_velocities
 from railride.paper import PAPER_ITEMS, published_values, resonance_frequencies
 from railride.plotting import POINT_COLORS, paper_figure
-from railride.response import POINTS, PointTransfer, acceleration_psd, point_transfer
+from railride.response import POINTS, PointTransfer, acceleration_psd, accepted_vehicle, point_transfer
 from railride.vehicle import PAPER_VEHICLE, Vehicle, checked_vehicle
 
 __all__ = [
@@ -86,17 +87,8 @@ _MODES = ("bounce", "pitch", "bending")
 
 
 def _speeds(name: str, speeds_kmh: object) -> NDArray[np.float64]:
-    s = np.asarray(speeds_kmh, dtype=float).ravel()
-    if s.size == 0 or not np.all(np.isfinite(s)) or np.any(s <= 0):
-        raise ValueError(f"{name} must hold finite speeds > 0 km/h")
-    return s
-
-
-def _bending(name: str, bending_hz: object) -> NDArray[np.float64]:
-    b = np.asarray(bending_hz, dtype=float).ravel()
-    if b.size == 0 or not np.all(np.isfinite(b)) or np.any(b <= 0) or np.any(np.diff(b) <= 0):
-        raise ValueError(f"{name} must hold strictly increasing, finite frequencies > 0 Hz")
-    return b
+    """Speeds [km/h] as a flat array, validated by the one rule of :func:`railride._checks.speed_kmh`."""
+    return _checks.speed_kmh(speeds_kmh, name).ravel()
 
 
 def _resonances(vehicle: Vehicle, freq: Mapping[str, float] | None) -> dict[str, float]:
@@ -283,8 +275,8 @@ def fig09_data(
     >>> d.psd.shape, d.resonances_hz["bending"]
     ((1, 3, 2), 8.0)
     """
-    v = checked_vehicle("vehicle", vehicle)
-    f = F_FIG9_HZ if f_hz is None else np.asarray(f_hz, dtype=float)
+    v = accepted_vehicle(vehicle)
+    f = F_FIG9_HZ if f_hz is None else _checks.frequency_grid("f_hz", f_hz)
     s = _speeds("speeds_kmh", speeds_kmh)
     psd = acceleration_psd(point_transfer(v, f), s, track)
     return Fig09Data(np.asarray(f, dtype=float), s, psd, resonance_frequencies(v), track)
@@ -439,8 +431,8 @@ def dominant_peaks(
     >>> str(scan.band[0, 0])  # the centre of the carbody: bounce
     'bounce'
     """
-    v = checked_vehicle("vehicle", vehicle)
-    f = F_FIG9_HZ if f_hz is None else np.asarray(f_hz, dtype=float)
+    v = accepted_vehicle(vehicle)
+    f = F_FIG9_HZ if f_hz is None else _checks.frequency_grid("f_hz", f_hz)
     s = _speeds("speeds_kmh", speeds_kmh)
     bands = resonance_bands(_resonances(v, freq))
     f_top = f[np.argmax(acceleration_psd(point_transfer(v, f), s, track), axis=-1)]
@@ -492,7 +484,7 @@ def n_max_below(vehicle: Vehicle, f_hz: float, speed_kmh: float, *, at_least: in
     from railride.geometric import N_MAX_LIMIT
 
     v = checked_vehicle("vehicle", vehicle)
-    s = float(_speeds("speed_kmh", speed_kmh)[0])
+    s = float(_checks.speed_kmh(_checks.scalar("speed_kmh", speed_kmh, "km/h")))
     v31_1 = filtering_family(v, f_hz, 31, 1).speed_kmh[0]  # 2 a_c f
     n = max(int(np.floor(v31_1 / s)) + 1, int(at_least))
     if n > N_MAX_LIMIT:
@@ -550,7 +542,8 @@ class Fig10Data:
     families : dict
         Resonance name -> the filtering velocities (eqs. 28–31) at that frequency, ``n <= n_max``.
     transfer : PointTransfer
-        The solved transfer at the three frequencies.
+        The solved transfer at the three frequencies, in ascending order (for the vehicle of Table 1 that of
+        ``psd``: bounce, pitch, bending).
     track : str
     n_max : int
         Largest ``n`` of ``families``.
@@ -680,12 +673,16 @@ def fig10_data(
     >>> d.psd.shape, d.label("C", "bounce")
     ((2, 3, 3), 'C, 1.17 Hz')
     """
-    v = checked_vehicle("vehicle", vehicle)
+    v = accepted_vehicle(vehicle)
     fr = _resonances(v, freq)
     s = SPEEDS_FIG10_KMH if speeds_kmh is None else _speeds("speeds_kmh", speeds_kmh)
-    tr = point_transfer(v, [fr[m] for m in _MODES])
+    # solved at the distinct frequencies in ascending order (a vehicle may pitch below its bounce), then read
+    # back in the order of _MODES
+    nodes, order = np.unique([fr[m] for m in _MODES], return_inverse=True)
+    tr = point_transfer(v, nodes)
     fams = {m: filtering_velocities(v, fr[m], n_max) for m in _MODES}
-    return Fig10Data(np.asarray(s, dtype=float), fr, acceleration_psd(tr, s, track), fams, tr, track, int(n_max))
+    psd = acceleration_psd(tr, s, track)[..., order]
+    return Fig10Data(np.asarray(s, dtype=float), fr, psd, fams, tr, track, int(n_max))
 
 
 def plot_fig10(data: Fig10Data):
@@ -877,12 +874,14 @@ def fig11_data(
     >>> d.at_bending.shape
     (2, 2)
     """
-    v = checked_vehicle("vehicle", vehicle)
-    fb = _bending("bending_hz", bending_hz)
-    f = F_FIG9_HZ if f_hz is None else np.asarray(f_hz, dtype=float)
+    v = accepted_vehicle(vehicle)  # the vehicle first: refused in the words of every other path
+    fb = _checks.frequency_grid("bending_hz", bending_hz)
+    f = F_FIG9_HZ if f_hz is None else _checks.frequency_grid("f_hz", f_hz)
     s = SPEEDS_FIG10_KMH if speeds_kmh is None else _speeds("speeds_kmh", speeds_kmh)
-    sp = float(_speeds("spectrum_speed_kmh", spectrum_speed_kmh)[0])
-    vehicles = tuple(v.with_bending_frequency(float(x)) for x in fb)
+    sp = float(
+        _checks.speed_kmh(_checks.scalar("spectrum_speed_kmh", spectrum_speed_kmh, "km/h"), "spectrum_speed_kmh")
+    )
+    vehicles = tuple(accepted_vehicle(v.with_bending_frequency(float(x))) for x in fb)
     spectrum = np.stack([acceleration_psd(point_transfer(vb, f), sp, track) for vb in vehicles])
     at = np.stack(
         [acceleration_psd(point_transfer(vb, [x]), s, track)[:, 0, 0] for vb, x in zip(vehicles, fb, strict=True)]
@@ -1013,7 +1012,7 @@ class Fig12Data:
     paper_250 : dict or None
         The paper's values at 250 km/h (drawn as circles), only for the vehicle of Table 1.
     transfer : PointTransfer
-        The transfer on the comfort grid.
+        The transfer on the grid :func:`railride.comfort_index` builds for this vehicle and these speeds.
     track : str
 
     Examples
@@ -1072,7 +1071,7 @@ def fig12_data(vehicle: Vehicle, *, track: str = "low", speeds_kmh: Sequence[flo
     """
     v = checked_vehicle("vehicle", vehicle)
     s = SPEEDS_FIG12_KMH if speeds_kmh is None else _speeds("speeds_kmh", speeds_kmh)
-    tr = point_transfer(v, comfort_grid())
+    tr = point_transfer(v, comfort_grid(vehicle=v, speed_kmh=s))  # the grid comfort_index builds for this vehicle
     ci = comfort_index(tr, s, track)
     n_mv = np.stack([np.atleast_1d(getattr(ci, p)) for p in POINTS])
     paper = None
@@ -1366,13 +1365,12 @@ def fig13_data(
     >>> [round(float(x), 3) for x in d.cut(250.0)[:, 0]]
     [2.187, 0.994]
     """
-    v = checked_vehicle("vehicle", vehicle)
-    fb = _bending("bending_hz", bending_hz)
+    v = accepted_vehicle(vehicle)  # the vehicle first: refused in the words of every other path
+    fb = _checks.frequency_grid("bending_hz", bending_hz)
     s = SPEEDS_FIG12_KMH if speeds_kmh is None else _speeds("speeds_kmh", speeds_kmh)
-    grid = comfort_grid()
     n_mv = np.empty((fb.size, 3, s.size))
-    for i, x in enumerate(fb):
-        c = comfort_index(point_transfer(v.with_bending_frequency(float(x)), grid), s, track)
+    for i, x in enumerate(fb):  # each bending frequency is another vehicle, solved on a grid built for it
+        c = comfort_index(v.with_bending_frequency(float(x)), s, track)
         n_mv[i] = [np.atleast_1d(getattr(c, p)) for p in POINTS]
     lines = {eq: np.array([filtering_family(v, float(x), eq, 8).speed_kmh for x in fb]) for eq in (30, 31)}
     cuts = tuple(float(x) for x in _speeds("cut_speeds_kmh", cut_speeds_kmh))

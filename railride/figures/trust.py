@@ -14,6 +14,7 @@ from numpy.typing import ArrayLike, NDArray
 from scipy.stats import norm
 
 import railride as rr
+from railride import _checks
 from railride.maps import ComfortBendingMap, FilteringLines, PsdMap
 from railride.plotting import POINT_COLORS, paper_figure
 from railride.sperling import sperling_index
@@ -144,7 +145,7 @@ def standard_sweep_data(
     >>> sw.standard.rms_5s.shape
     (2, 2, 3, 1)
     """
-    speeds = np.asarray(speed_kmh, dtype=float)
+    speeds = _checks.speed_kmh(speed_kmh)
     std = standard_comfort_index(
         vehicle, speeds, track, seed=seed, duration_s=duration_s, n_realisations=n_realisations
     )
@@ -285,7 +286,7 @@ def index_comparison_data(vehicle: rr.Vehicle, speed_kmh: ArrayLike, track: str 
     >>> ft.index_comparison_data(rr.PAPER_VEHICLE, [100.0, 200.0]).n_mvz.shape
     (3, 2)
     """
-    speeds = np.asarray(speed_kmh, dtype=float)
+    speeds = _checks.speed_kmh(speed_kmh)
     wz = sperling_index(vehicle, speeds, track)
     ci = rr.comfort_index(vehicle, speeds, track)
     return IndexComparison(
@@ -516,7 +517,7 @@ def standard_summary(data: StandardSweep, vehicle: rr.Vehicle, track: str = "low
     >>> bool(s["ratio_max"] < 1)
     True
     """
-    from railride.standard import _sigma_grid, window_statistics
+    from railride.standard import window_statistics
 
     n_mv, n_mvz = data.n_mv(), data.n_mvz()  # (3, S, R), (3, S)
     std = data.standard
@@ -525,9 +526,7 @@ def standard_summary(data: StandardSweep, vehicle: rr.Vehicle, track: str = "low
     p95 = n_mv / 6.0
     sigma_paper = n_mvz / (6.0 * norm.ppf(0.95))
     ratio = n_mv / n_mvz[..., None]
-    stats = window_statistics(
-        rr.point_transfer(vehicle, _sigma_grid(std.band_hz)), data.speed_kmh, track, band_hz=std.band_hz
-    )
+    stats = window_statistics(vehicle, data.speed_kmh, track, band_hz=std.band_hz)
     like = rms / sigma[..., None]
     classes_differ = sum(
         rr.comfort_category(float(a)) != rr.comfort_category(float(b))
@@ -817,9 +816,9 @@ def sensitivity_250_data(vehicle: rr.Vehicle, track: str = "low", speed_kmh: flo
 
     from railride.weighting import PAPER_LITERAL_WB
 
-    grid = rr.comfort_grid()
     cases: list[tuple[str, rr.ComfortIndex]] = []
-    tr = rr.point_transfer(vehicle, grid)
+    speeds = [speed_kmh + dv for dv in (-10.0, -5.0, 0.0, 5.0, 10.0)]
+    tr = rr.point_transfer(vehicle, rr.comfort_grid(vehicle=vehicle, speed_kmh=speeds))  # built for this vehicle
     cases.append(
         (
             f"base ({100 * vehicle.bending_damping_ratio:g} % bending damping, Q_3 = 0.8)",
