@@ -57,8 +57,8 @@ is allocated; the bounds below say what each costs."""
 MAX_NODES = 400_000
 """Largest frequency grid solved for a vehicle [nodes]. A solved node keeps 12 complex transfer values (192 B);
 the 7×7 solves run in blocks of :data:`SOLVE_BLOCK` nodes, so a 400 000-node transfer holds 77 MB and its solve
-about 60 MB more. The bound is set by time rather than memory: about 13 µs of CPU per node on the project's
-2-core machine, 5 s for the largest grid."""
+about 60 MB more. The bound is set by time rather than memory: about 18 µs of CPU per node on the project's
+2-core machine (measured at the bound: 7 s of CPU, 290 MiB peak)."""
 
 SOLVE_BLOCK = 16_384
 """Frequency nodes solved at once (the 7×7 dynamic stiffness, its inverse and its condition number take about
@@ -67,8 +67,8 @@ SOLVE_BLOCK = 16_384
 MAX_EVALUATIONS = 2**23
 """Largest number of (speed, frequency node) pairs one call evaluates: about 8.4 million, e.g. 17 000 speeds on
 the default 489-node grid. A returned PSD takes 24 B per pair (200 MB at the bound), an FRF 48 B; the evaluation
-runs in blocks of bounded memory, at about 0.6 µs of CPU per pair on the project's 2-core machine (5 s at the
-bound)."""
+runs in blocks of bounded memory, at about 0.6 µs of CPU per pair on the project's 2-core machine (measured at
+the bound: a PSD in 5 s of CPU, 500 MiB peak)."""
 
 MIN_DAMPING_RATIO = 1e-3
 """Floor on the damping ratio of every mode before a response is integrated. Below 0.1 % of critical the

@@ -96,14 +96,15 @@ GAIN_CHECK_BAND_HZ = (0.4, 20.0)
 """Band over which the digital weighting is checked against the analog one [Hz]."""
 MAX_WEIGHTING_ERROR = 0.01
 """Largest relative gain error of the digital W_ab accepted over :data:`GAIN_CHECK_BAND_HZ`."""
-MAX_RECORD_SAMPLES = 2**22
-"""Most samples one synthesised record may hold: 4.2 million, 10 486 s (2.9 h) at 400 Hz. A record is simulated
-alone, at about 300 B per sample (the four wheelset inputs and rates, each mode's recursion, the three weighted
-outputs): 1.2 GiB at the bound, inside :data:`railride._checks.MEMORY_BUDGET_BYTES`."""
+MAX_RECORD_SAMPLES = 2**20
+"""Most samples one synthesised record may hold: about 1.05 million, 2 621 s (44 minutes, nine EN 12299 zones) at
+400 Hz. A record is simulated alone, at about 300 B per sample (the four wheelset inputs and rates, each mode's
+recursion, the three weighted outputs) plus its spectral lines and the records of the predicted spread: measured
+370 MiB and 8 s of CPU at the bound, inside :data:`railride._checks.MEMORY_BUDGET_BYTES`."""
 MAX_TOTAL_SAMPLES = 2**23
-"""Most samples one call may simulate over all its speeds and records: 8.4 million, 70 records of 5 minutes at
-400 Hz. The records run one after another (memory as one record), at about 2 µs of CPU per sample on the project's
-2-core machine: 15–20 s at the bound."""
+"""Most samples one call may simulate over all its speeds and records: 8.4 million, 69 records of 5 minutes at
+400 Hz. The records run one after another (memory as one record: 150 MiB measured), at about 2.6 µs of CPU per
+sample on the project's 2-core machine: 22 s at the bound."""
 MAX_SEED = 2**63 - 1
 """Largest seed (any non-negative 64-bit integer)."""
 SIGMA_STEP_HZ = 0.01
