@@ -55,13 +55,18 @@ filtering notches (on a 0.5 Hz grid the index is off by several per cent)."""
 
 
 def _checked_bands(bands_hz: object) -> dict[str, tuple[float, float]]:
-    if not isinstance(bands_hz, dict) or set(bands_hz) != set(POINTS):
-        got = sorted(map(str, bands_hz)) if isinstance(bands_hz, dict) else bands_hz
-        raise ValueError(f"bands_hz must give a band for each of {POINTS}, got {_checks.show(got)}")
+    if not isinstance(bands_hz, dict):
+        raise TypeError(f"bands_hz must be a dict giving a band for each of {POINTS}, got {_checks.show(bands_hz)}")
+    if set(bands_hz) != set(POINTS):
+        raise ValueError(
+            f"bands_hz must give a band for each of {POINTS}, got {_checks.show(sorted(map(str, bands_hz)))}"
+        )
     out = {}
     for name in POINTS:
         edges = bands_hz[name]
-        if not isinstance(edges, (tuple, list)) or len(edges) != 2:
+        if not isinstance(edges, (tuple, list)):
+            raise TypeError(f"band of {name} must be a pair (lower, upper) in Hz, got {_checks.show(edges)}")
+        if len(edges) != 2:
             raise ValueError(f"band of {name} must be a pair (lower, upper) in Hz, got {_checks.show(edges)}")
         out[name] = band(name, *edges)
     return out
@@ -281,8 +286,8 @@ def comfort_index(
     ------
     TypeError
         For a model that is neither a Vehicle nor a PointTransfer, speeds of the
-        wrong type (bool, str, complex, None), or a weighting that is not a
-        ``WeightingConstants``.
+        wrong type (bool, str, complex, None, Decimal, a masked array), bands that
+        are not a dict of pairs, or a weighting that is not a ``WeightingConstants``.
     ValueError
         For a speed out of range, an unknown track, a malformed band, an
         undamped mode ("mode 'carbody bounce' is undamped …"), or a transfer

@@ -207,15 +207,16 @@ def test_a_lightly_damped_vehicle_is_solved_on_a_refined_grid_that_resolves_its_
 
 
 @pytest.mark.parametrize(
-    ("kwargs", "message"),
+    ("kwargs", "error", "message"),
     [
-        ({"bands_hz": {"C": 10.0, "B1": (0.5, 20.0), "B2": (0.5, 20.0)}}, "pair"),
-        ({"bands_hz": {"C": (0.5, 5.0, 10.0), "B1": (0.5, 20.0), "B2": (0.5, 20.0)}}, "pair"),
-        ({"bands_hz": ((0.5, 10.0),)}, "band for each"),
+        ({"bands_hz": {"C": 10.0, "B1": (0.5, 20.0), "B2": (0.5, 20.0)}}, TypeError, "pair"),
+        ({"bands_hz": {"C": (0.5, 5.0, 10.0), "B1": (0.5, 20.0), "B2": (0.5, 20.0)}}, ValueError, "pair"),
+        ({"bands_hz": ((0.5, 10.0),)}, TypeError, "band for each"),
+        ({"bands_hz": {"C": (0.5, 10.0)}}, ValueError, "band for each"),
     ],
 )
-def test_malformed_comfort_options_are_refused(kwargs, message):
-    with pytest.raises(ValueError, match=message):
+def test_malformed_comfort_options_are_refused(kwargs, error, message):
+    with pytest.raises(error, match=message):
         rr.comfort_index(V, 100.0, **kwargs)
 
 
