@@ -123,14 +123,16 @@ def _kind(value: object) -> str:
 _NOT_NUMBERS = (bool, np.bool_, str, bytes, bytearray, memoryview, complex, np.complexfloating, dict)
 
 
-def real_array(name: str, values: ArrayLike, unit: str, *, allow_empty: bool = False) -> NDArray[np.float64]:
+def real_array(
+    name: str, values: ArrayLike, unit: str, *, allow_empty: bool = False, copy: bool = True
+) -> NDArray[np.float64]:
     """``values`` as a float array of real numbers, or ``TypeError`` naming ``name``.
 
     Refuses ``None``, bools, strings, bytes and other buffers (``memoryview``,
     ``bytearray``), complex numbers, ``Decimal`` and other objects, masked
     arrays (their mask would be ignored) and ragged sequences (``TypeError``),
     and empty arrays (``ValueError``, unless ``allow_empty``). The values are
-    not checked for finiteness here.
+    not checked for finiteness here. ``copy=False`` returns a float array given as it is (for long signals).
     """
     if isinstance(values, numbers.Real) and not isinstance(values, (bool, np.bool_)):
         try:
@@ -161,7 +163,7 @@ def real_array(name: str, values: ArrayLike, unit: str, *, allow_empty: bool = F
     if arr.size == 0 and not allow_empty:
         raise ValueError(f"{name} must not be empty")
     try:
-        return arr.astype(float)
+        return arr.astype(float, copy=copy)
     except OverflowError:
         raise ValueError(f"{name} holds a number too large for a float: {show(values)}") from None
 

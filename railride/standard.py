@@ -98,13 +98,13 @@ MAX_WEIGHTING_ERROR = 0.01
 """Largest relative gain error of the digital W_ab accepted over :data:`GAIN_CHECK_BAND_HZ`."""
 MAX_RECORD_SAMPLES = 2**20
 """Most samples one synthesised record may hold: about 1.05 million, 2 621 s (44 minutes, nine EN 12299 zones) at
-400 Hz. A record is simulated alone, at about 300 B per sample (the four wheelset inputs and rates, each mode's
+400 Hz. A record is simulated alone, at about 500 B per sample (the four wheelset inputs and rates, each mode's
 recursion, the three weighted outputs) plus its spectral lines and the records of the predicted spread: measured
-370 MiB and 8 s of CPU at the bound, inside :data:`railride._checks.MEMORY_BUDGET_BYTES`."""
+630 MiB and 11 s of CPU at the bound, inside :data:`railride._checks.MEMORY_BUDGET_BYTES`."""
 MAX_TOTAL_SAMPLES = 2**23
 """Most samples one call may simulate over all its speeds and records: 8.4 million, 69 records of 5 minutes at
-400 Hz. The records run one after another (memory as one record: 150 MiB measured), at about 2.6 µs of CPU per
-sample on the project's 2-core machine: 22 s at the bound."""
+400 Hz. The records run one after another (memory as one record: 280 MiB measured), at about 2.5 µs of CPU per
+sample on the project's 2-core machine: 21 s at the bound."""
 MAX_SEED = 2**63 - 1
 """Largest seed (any non-negative 64-bit integer)."""
 SIGMA_STEP_HZ = 0.01
@@ -258,7 +258,7 @@ def apply_weighting(a: ArrayLike, weighting: DigitalWeighting) -> NDArray[np.flo
     >>> bool(np.isclose(gain, rr.weighting_gain(8.0), rtol=5e-3))  # the analog gain of W_ab at 8 Hz
     True
     """
-    x = _checks.real_array("a", a, "m/s²")
+    x = _checks.real_array("a", a, "m/s²", copy=False)
     n = x.shape[-1]
     n_warm = int(np.ceil(np.log(_DECAY) / np.log(weighting.pole_radius)))
     reps = -(-n_warm // n)
@@ -659,16 +659,14 @@ def carbody_acceleration(model: DiscreteVehicle, inputs: WheelsetInputs) -> NDAr
         raise ValueError(f"sample rates differ: vehicle {model.fs_hz:g} Hz, inputs {inputs.fs_hz:g} Hz")
     u = np.concatenate([inputs.z, inputs.z_dot])  # (8, n)
     n = u.shape[1]
-    out = model.feedthrough @ u
-    xi = np.empty(n, dtype=complex)
-    for i, lam in enumerate(model.eigenvalues):  # one mode at a time: the memory of a few signals, not of all modes
-        g = model.input_rows[i].real @ u + 1j * (model.input_rows[i].imag @ u)  # (n,), real products
+    g = model.input_rows.real @ u + 1j * (model.input_rows.imag @ u)  # (m, n), real products
+    xi = np.empty_like(g)
+    for i, lam in enumerate(model.eigenvalues):
         a = [1.0, -lam]
-        end = signal.lfilter([1.0], a, g)[-1]  # xi[N] from xi[0] = 0
-        xi[0] = end / (1.0 - lam**n)  # periodic: xi[N] = xi[0]
-        xi[1:] = signal.lfilter([1.0], a, g[:-1], zi=[lam * xi[0]])[0]
-        out += model.output_cols[:, i : i + 1].real * xi.real - model.output_cols[:, i : i + 1].imag * xi.imag
-    return out
+        end = signal.lfilter([1.0], a, g[i])[-1]  # xi[N] from xi[0] = 0
+        xi[i, 0] = end / (1.0 - lam**n)  # periodic: xi[N] = xi[0]
+        xi[i, 1:] = signal.lfilter([1.0], a, g[i, :-1], zi=[lam * xi[i, 0]])[0]
+    return (model.output_cols @ xi).real + model.feedthrough @ u
 
 
 # --------------------------------------------------------------------------- statistics
@@ -701,7 +699,7 @@ def window_rms(a: ArrayLike, fs_hz: float, window_s: float = WINDOW_S) -> NDArra
     >>> window_rms(np.r_[np.ones(10), 2 * np.ones(10)], fs_hz=2.0)
     array([1., 2.])
     """
-    x = _checks.real_array("a", a, "m/s²")
+    x = _checks.real_array("a", a, "m/s²", copy=False)
     fs = positive_scalar("fs_hz", fs_hz, "Hz")
     w = positive_scalar("window_s", window_s, "s")
     m = int(round(w * fs))
@@ -748,7 +746,7 @@ def percentile_95(values: ArrayLike, method: str = "linear") -> NDArray[np.float
     >>> float(percentile_95(np.arange(1.0, 61.0)))
     57.05
     """
-    x = _checks.real_array("values", values, "", allow_empty=True)
+    x = _checks.real_array("values", values, "", allow_empty=True, copy=False)
     if x.ndim < 1 or x.shape[-1] < 1 or not np.all(np.isfinite(x)):
         raise ValueError("percentile_95 needs at least one value, all finite")
     return np.percentile(x, 95.0, axis=-1, method=method)
@@ -1069,22 +1067,33 @@ def _point_positions(vehicle: rr.Vehicle) -> NDArray[np.float64]:
     return np.array([0.0, vehicle.a_c, -vehicle.a_c])
 
 
+def _spread_draws(n_lines: int, seed: int, random_amplitudes: bool) -> NDArray[np.complex128]:
+    """The unit draws of the :data:`SPREAD_RECORDS` records of the spectral model, ``E|u|² = 1``: seeds
+    ``[seed, r, 1]``, independent of the realisations ``[seed, r]``, the same at every speed."""
+    u = np.empty((SPREAD_RECORDS, n_lines), dtype=complex)
+    for r in range(SPREAD_RECORDS):
+        rng = np.random.default_rng([seed, r, 1])
+        if random_amplitudes:
+            u[r] = (rng.standard_normal(n_lines) + 1j * rng.standard_normal(n_lines)) / np.sqrt(2.0)
+        else:
+            u[r] = np.exp(2j * np.pi * rng.random(n_lines))
+    return u
+
+
 def _spread(
     line_ms: NDArray[np.float64],
+    draws: NDArray[np.complex128],
     synthesis_s: float,
     zone_s: float,
     f_max_hz: float,
     fs_hz: float,
-    seed: int,
-    random_amplitudes: bool,
     envelope: Callable[[NDArray[np.float64]], NDArray[np.float64]] | None,
 ) -> NDArray[np.float64]:
-    """Standard deviation of ``6 a_P95`` over :data:`SPREAD_RECORDS` records of the weighted acceleration itself.
+    """Standard deviation of ``6 a_P95`` over the records of the weighted acceleration synthesised from ``draws``.
 
     ``line_ms`` (3, L) is the mean square each spectral line ``k / synthesis_s`` adds to the weighted
-    acceleration at C, B1, B2 (``2 G |H_ab omega² H_k|² / synthesis_s``). Each record draws its lines like the
-    track (seeds ``[seed, r, 1]``, independent of the realisations ``[seed, r]``), is synthesised by one inverse
-    FFT per point, sampled at 4 ``f_max`` (whole samples per window: the mean square of a window of a signal
+    acceleration at C, B1, B2 (``2 G |H_ab omega² H_k|² / synthesis_s``). Each record is one inverse FFT per
+    point, sampled at 4 ``f_max`` (whole samples per window: the mean square of a window of a signal
     band-limited to ``f_max`` needs no more) unless ``fs_hz`` is lower, multiplied by ``envelope(t)`` (3, n) for a
     track of sections, and analysed over the zone as the time-domain record is.
     """
@@ -1095,19 +1104,16 @@ def _spread(
     n_lines = line_ms.shape[-1]
     amp = np.sqrt(2.0 * line_ms) * n / 2  # a line Re(c e^{i w t}) of mean square |c|² / 2 is the bin n c / 2
     scale = None if envelope is None else envelope(np.arange(n) / fs)
-    values = np.empty((SPREAD_RECORDS, 3))
-    spec = np.zeros((3, n // 2 + 1), dtype=complex)
-    for r in range(SPREAD_RECORDS):
-        rng = np.random.default_rng([seed, r, 1])
-        if random_amplitudes:
-            u = (rng.standard_normal(n_lines) + 1j * rng.standard_normal(n_lines)) / np.sqrt(2.0)  # E|u|² = 1
-        else:
-            u = np.exp(2j * np.pi * rng.random(n_lines))
-        spec[:, 1 : n_lines + 1] = amp * u
+    values = np.empty((draws.shape[0], 3))
+    batch = max(1, 2**22 // (3 * n))  # records per inverse FFT (about 100 MB of spectra)
+    for start in range(0, draws.shape[0], batch):
+        u = draws[start : start + batch]
+        spec = np.zeros((u.shape[0], 3, n // 2 + 1), dtype=complex)
+        spec[:, :, 1 : n_lines + 1] = amp * u[:, None, :]
         a = np.fft.irfft(spec, n=n, axis=-1)
         if scale is not None:
             a *= scale
-        values[r] = 6.0 * percentile_95(window_rms(a[:, :zone], fs))
+        values[start : start + u.shape[0]] = 6.0 * percentile_95(window_rms(a[..., :zone], fs))
     return values.std(axis=0, ddof=1)
 
 
@@ -1230,6 +1236,7 @@ def standard_comfort_index(
     flat = np.atleast_1d(speeds)
     synthesis, line_ms, ms = _synthesis_period(vehicle, flat, track, dur, fs, fmax, n_real)
     model = discrete_vehicle(vehicle, fs)
+    draws = _spread_draws(line_ms.shape[-1], seed, random_amplitudes)
     rms5 = np.empty((flat.size, n_real, 3, n_win))
     rms = np.empty((flat.size, n_real, 3))
     spread = np.empty((flat.size, 3))
@@ -1257,9 +1264,7 @@ def standard_comfort_index(
             aw = apply_weighting(carbody_acceleration(model, inputs), weighting)[:, :n]  # the zone
             rms5[i, r] = window_rms(aw, fs)
             rms[i, r] = np.sqrt(np.mean(aw**2, axis=-1))
-        spread[i] = _spread(
-            line_ms[i], synthesis, dur, fmax, fs, seed, random_amplitudes, None if amps is None else envelope
-        )
+        spread[i] = _spread(line_ms[i], draws, synthesis, dur, fmax, fs, None if amps is None else envelope)
     n_mv = 6.0 * percentile_95(rms5)  # (speeds, R, 3)
     shape = speeds.shape
     values = {k: n_mv[:, :, j].reshape(*shape, n_real) for j, k in enumerate(rr.POINTS)}
