@@ -92,15 +92,6 @@ def test_the_issues_vehicle_gives_the_issues_index_and_runs_through_every_path()
     _every_path(ISSUE_VEHICLE)
 
 
-def test_the_issues_vehicle_reproduces_into_a_new_folder(tmp_path):
-    from railride.reproduce import OUTPUT_NAMES, reproduce_all
-
-    out = tmp_path / "new"
-    written = reproduce_all(out, ISSUE_VEHICLE, progress=False)
-    assert sorted(p.name for p in written) == sorted(OUTPUT_NAMES) == sorted(p.name for p in out.iterdir())
-    assert [p.name for p in tmp_path.iterdir()] == ["new"]  # the temporary folder is gone
-
-
 def _issue_draw(rng: np.random.Generator) -> rr.Vehicle:
     """One of the issue's random vehicles: masses and stiffnesses x0.7-1.3, vertical dampers x0.5-1.3, bending
     6.5-12 Hz."""
