@@ -29,7 +29,7 @@ from railride.comfort import (
 )
 from railride.figures.base import PaperFigure
 from railride.plotting import POINT_COLORS, paper_figure
-from railride.response import POINTS, acceleration_psd, band_weights, point_transfer
+from railride.response import POINTS, acceleration_psd, accepted_vehicle, band_weights, point_transfer
 from railride.vehicle import Vehicle, checked_vehicle
 from railride.weighting import (
     EN12299_WB,
@@ -745,7 +745,7 @@ def grid_convergence(
     >>> bool(g.max_change_pct()[0] < 0.1)
     True
     """
-    checked_vehicle("vehicle", vehicle)
+    accepted_vehicle(vehicle)  # the study is of a vehicle the comfort index accepts, refused in its words
     d = default_grid_spacing()
     spacings = np.array([2 * d, d, d / 2, d / 4] if spacings_hz is None else spacings_hz, dtype=float).ravel()
     if spacings.size < 2:
