@@ -16,20 +16,21 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from railride import formatting, paper
+from railride._checks import band, frequency_scalar, speed_kmh
 from railride.beam import mode_shape
 from railride.claims.comfort import HALF_POWER, SENSITIVE_BAND_HZ
 from railride.comfort import (
     COMFORT_SCALE,
     DEFAULT_BANDS_HZ,
     ComfortIndex,
-    _index_on_grid,
     comfort_category,
     comfort_grid,
     comfort_index,
+    index_on_grid,
 )
 from railride.figures.base import PaperFigure
 from railride.plotting import POINT_COLORS, paper_figure, styled
-from railride.response import POINTS, acceleration_psd, band_weights, point_transfer
+from railride.response import POINTS, acceleration_psd, accepted_vehicle, band_weights, point_transfer
 from railride.vehicle import Vehicle, checked_vehicle
 from railride.weighting import (
     EN12299_WB,
@@ -553,8 +554,10 @@ def band_split_columns(
     ['0.5–2 Hz', '2–20 Hz', '0.5–20 Hz']
     """
     checked_vehicle("vehicle", vehicle)
-    lo, hi = float(band_hz[0]), float(band_hz[1])
-    split = float(split_hz)
+    if not isinstance(band_hz, (tuple, list)) or len(band_hz) != 2:
+        raise TypeError(f"band_hz must be a pair (lower, upper) in Hz, got {band_hz!r}")
+    lo, hi = band("band_hz", *band_hz)
+    split = frequency_scalar("split_hz", split_hz)
     if not lo < split < hi:
         raise ValueError(f"split_hz must lie strictly inside the band {lo:g}–{hi:g} Hz, got {split_hz!r}")
     parts = ((lo, split), (split, hi), (lo, hi))
@@ -819,16 +822,16 @@ def grid_convergence(
     >>> bool(g.max_change_pct()[0] < 0.1)
     True
     """
-    checked_vehicle("vehicle", vehicle)
+    accepted_vehicle(vehicle)  # the study is of a vehicle the comfort index accepts, refused in its words
     d = default_grid_spacing()
     spacings = np.array([2 * d, d, d / 2, d / 4] if spacings_hz is None else spacings_hz, dtype=float).ravel()
     if spacings.size < 2:
         raise ValueError("spacings_hz must hold at least two spacings to compare")
     spacings = np.sort(spacings)[::-1]
-    speeds = np.atleast_1d(np.asarray(speeds_kmh, dtype=float)).ravel()
+    speeds = np.atleast_1d(speed_kmh(speeds_kmh)).ravel()
     rows, nodes = [], []
     for df in spacings:
-        ci = _index_on_grid(point_transfer(vehicle, comfort_grid(df_hz=float(df))), speeds, track)
+        ci = index_on_grid(point_transfer(vehicle, comfort_grid(df_hz=float(df))), speeds, track)
         rows.append(np.stack([np.atleast_1d(getattr(ci, p)) for p in POINTS], axis=-1))
         nodes.append(comfort_grid(df_hz=float(df)).size)
     own = comfort_index(vehicle, speeds, track)

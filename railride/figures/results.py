@@ -30,7 +30,7 @@ from railride.figures.filtering import EQUATION_STYLE, mark_families
 from railride.geometric import FilterFamily, filtering_family, filtering_velocities, n_max_below
 from railride.paper import PAPER_ITEMS, is_paper_vehicle, resonance_frequencies
 from railride.plotting import POINT_COLORS, paper_figure, styled
-from railride.response import POINTS, PointTransfer, acceleration_psd, point_transfer
+from railride.response import POINTS, PointTransfer, acceleration_psd, accepted_vehicle, point_transfer
 from railride.vehicle import PAPER_VEHICLE, Vehicle, checked_vehicle  # noqa: F401 (PAPER_VEHICLE: the doctests)
 
 __all__ = [
@@ -288,8 +288,8 @@ def fig09_data(
     >>> d.psd.shape, d.resonances_hz["bending"]
     ((1, 3, 2), 8.0)
     """
-    v = checked_vehicle("vehicle", vehicle)
-    f = F_FIG9_HZ if f_hz is None else np.asarray(f_hz, dtype=float)
+    v = accepted_vehicle(vehicle)  # refused in the words of every other comfort path
+    f = F_FIG9_HZ if f_hz is None else _checks.frequency_grid("f_hz", f_hz)
     s = _speeds("speeds_kmh", speeds_kmh)
     psd = acceleration_psd(point_transfer(v, f), s, track)
     return Fig09Data(np.asarray(f, dtype=float), s, psd, resonance_frequencies(v), track)
@@ -491,14 +491,18 @@ def fig10_data(
     >>> fig10_data(stiff, speeds_kmh=[20.0, 250.0]).n_max  # the first n with 2 a_c f / n < 20 km/h
     42
     """
-    v = checked_vehicle("vehicle", vehicle)
+    v = accepted_vehicle(vehicle)  # refused in the words of every other comfort path
     fr = _resonances(v, freq)
     s = SPEEDS_FIG10_KMH if speeds_kmh is None else _speeds("speeds_kmh", speeds_kmh)
     if n_max is None:
         n_max = n_max_below(v, fr["bending"], float(np.min(s)), at_least=N_MAX)
-    tr = point_transfer(v, [fr[m] for m in _MODES])
+    # solved at the distinct frequencies in ascending order (a vehicle may pitch below its bounce), then read back
+    # in the order of _MODES
+    nodes, order = np.unique([fr[m] for m in _MODES], return_inverse=True)
+    tr = point_transfer(v, nodes)
     fams = {m: filtering_velocities(v, fr[m], n_max) for m in _MODES}
-    return Fig10Data(np.asarray(s, dtype=float), fr, acceleration_psd(tr, s, track), fams, tr, track, int(n_max))
+    psd = acceleration_psd(tr, s, track)[..., order]
+    return Fig10Data(np.asarray(s, dtype=float), fr, psd, fams, tr, track, int(n_max))
 
 
 @styled
@@ -654,12 +658,14 @@ def fig11_data(
     >>> d.at_bending.shape
     (2, 2)
     """
-    v = checked_vehicle("vehicle", vehicle)
+    v = accepted_vehicle(vehicle)  # the vehicle first: refused in the words of every other comfort path
     fb = _checks.frequency_grid("bending_hz", bending_hz)
-    f = F_FIG9_HZ if f_hz is None else np.asarray(f_hz, dtype=float)
+    f = F_FIG9_HZ if f_hz is None else _checks.frequency_grid("f_hz", f_hz)
     s = SPEEDS_FIG10_KMH if speeds_kmh is None else _speeds("speeds_kmh", speeds_kmh)
-    sp = float(_speeds("spectrum_speed_kmh", spectrum_speed_kmh)[0])
-    vehicles = tuple(v.with_bending_frequency(float(x)) for x in fb)
+    sp = float(
+        _checks.speed_kmh(_checks.scalar("spectrum_speed_kmh", spectrum_speed_kmh, "km/h"), "spectrum_speed_kmh")
+    )
+    vehicles = tuple(accepted_vehicle(v.with_bending_frequency(float(x))) for x in fb)
     spectrum = np.stack([acceleration_psd(point_transfer(vb, f), sp, track) for vb in vehicles])
     at = np.stack(
         [acceleration_psd(point_transfer(vb, [x]), s, track)[:, 0, 0] for vb, x in zip(vehicles, fb, strict=True)]
@@ -793,7 +799,7 @@ def fig12_data(vehicle: Vehicle, *, track: str = "low", speeds_kmh: Sequence[flo
     """
     from railride.claims import paper_value
 
-    v = checked_vehicle("vehicle", vehicle)
+    v = accepted_vehicle(vehicle)  # refused in the words of every other comfort path
     s = SPEEDS_FIG12_KMH if speeds_kmh is None else _speeds("speeds_kmh", speeds_kmh)
     tr = point_transfer(v, comfort_grid(vehicle=v, speed_kmh=s))
     ci = comfort_index(tr, s, track)
@@ -998,7 +1004,7 @@ def fig13_data(
     >>> [round(float(x), 3) for x in d.cut(250.0)[:, 0]]
     [2.187, 0.994]
     """
-    v = checked_vehicle("vehicle", vehicle)
+    v = accepted_vehicle(vehicle)  # refused in the words of every other comfort path
     fb = _checks.frequency_grid("bending_hz", bending_hz)
     s = SPEEDS_FIG12_KMH if speeds_kmh is None else _speeds("speeds_kmh", speeds_kmh)
     n_mv = np.empty((fb.size, 3, s.size))
