@@ -482,40 +482,52 @@ def track_minima(
 def resonance_bands(freq: dict[str, float]) -> dict[str, tuple[float, float]]:
     """Frequency bands that name the carbody mode a spectral peak belongs to [Hz].
 
-    Bounce and pitch are split halfway between their frequencies, and each band
-    is as wide on its far side (``[2 b − m, m)`` and ``[m, 2 p − m)`` with
-    ``m = (b + p) / 2``); the bending band is ``f_bending ± 1.5`` Hz. For the
-    paper's 1.17, 1.53 and 8 Hz: 0.99–1.35, 1.35–1.71 and 6.5–9.5 Hz.
+    Bounce and pitch are split halfway between their frequencies, ``m``, and
+    each band is as wide on its far side as on the near one: ``[2 f_lo − m, m)``
+    for the lower of the two modes and ``[m, 2 f_hi − m)`` for the higher, in
+    whichever order the vehicle has them (a long pitch inertia puts pitch below
+    bounce). The lower band never starts below half its mode's frequency. The
+    bending band is ``f_bending ± 1.5`` Hz, starting no lower than half the
+    bending frequency. For the paper's 1.17, 1.53 and 8 Hz: 0.99–1.35,
+    1.35–1.71 and 6.5–9.5 Hz.
 
     Parameters
     ----------
     freq : mapping
-        ``{"bounce": f, "pitch": f, "bending": f}`` [Hz], with bounce < pitch.
+        ``{"bounce": f, "pitch": f, "bending": f}`` [Hz], each positive and finite.
 
     Returns
     -------
     dict
-        ``{"bounce": (lo, hi), "pitch": (lo, hi), "bending": (lo, hi)}``.
+        ``{"bounce": (lo, hi), "pitch": (lo, hi), "bending": (lo, hi)}``, every ``lo > 0``.
 
     Raises
     ------
     ValueError
-        If the bounce frequency is not below the pitch frequency, or a band would start at or below 0.
+        If a frequency is not positive and finite, or bounce and pitch coincide (no split between them).
 
     Examples
     --------
     >>> {k: tuple(round(x, 2) for x in b) for k, b in resonance_bands({"bounce": 1.17, "pitch": 1.53,
     ...                                                                 "bending": 8.0}).items()}
     {'bounce': (0.99, 1.35), 'pitch': (1.35, 1.71), 'bending': (6.5, 9.5)}
+    >>> {k: tuple(round(x, 2) for x in b) for k, b in resonance_bands({"bounce": 1.1, "pitch": 0.7,
+    ...                                                                 "bending": 8.0}).items()}
+    {'bounce': (0.9, 1.3), 'pitch': (0.5, 0.9), 'bending': (6.5, 9.5)}
     """
     b, p, c = (scalar(f"freq[{k!r}]", freq[k], "Hz") for k in ("bounce", "pitch", "bending"))
-    if not 0 < b < p:
-        raise ValueError(f"need 0 < bounce < pitch frequency, got {b!r} and {p!r} Hz")
+    for name, f in (("bounce", b), ("pitch", p), ("bending", c)):
+        if not 0 < f < np.inf:
+            raise ValueError(f"freq[{name!r}] must be positive and finite, got {f!r} Hz")
+    if b == p:
+        raise ValueError(f"bounce and pitch frequencies coincide ({b!r} Hz): a peak cannot be named by its band")
+    (low, f_low), (high, f_high) = sorted((("bounce", b), ("pitch", p)), key=lambda item: item[1])
     m = 0.5 * (b + p)
-    bands = {"bounce": (2 * b - m, m), "pitch": (m, 2 * p - m), "bending": (c - 1.5, c + 1.5)}
-    if min(lo for lo, _ in bands.values()) <= 0:
-        raise ValueError(f"a band starts at or below 0 Hz: {bands}")
-    return bands
+    return {
+        low: (max(2 * f_low - m, 0.5 * f_low), m),
+        high: (m, 2 * f_high - m),
+        "bending": (max(c - 1.5, 0.5 * c), c + 1.5),
+    }  # type: ignore[return-value]
 
 
 def dominant_band(f_hz: ArrayLike, psd: ArrayLike, bands: dict[str, tuple[float, float]]) -> NDArray[np.str_]:

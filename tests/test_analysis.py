@@ -243,8 +243,21 @@ def test_resonance_bands_of_the_papers_frequencies_and_their_rule():
     np.testing.assert_allclose(bands["bounce"], (0.99, 1.35))  # split halfway at 1.35, as wide on the far side
     np.testing.assert_allclose(bands["pitch"], (1.35, 1.71))
     np.testing.assert_allclose(bands["bending"], (6.5, 9.5))
-    with pytest.raises(ValueError, match="bounce < pitch"):
-        resonance_bands({"bounce": 1.6, "pitch": 1.5, "bending": 8.0})
+    with pytest.raises(ValueError, match="coincide"):
+        resonance_bands({"bounce": 1.5, "pitch": 1.5, "bending": 8.0})
+
+
+def test_resonance_bands_follow_the_modes_order_and_never_reach_zero_frequency():
+    from railride.analysis import resonance_bands
+
+    swapped = resonance_bands({"bounce": 1.53, "pitch": 1.17, "bending": 8.0})  # pitch below bounce
+    np.testing.assert_allclose(swapped["pitch"], (0.99, 1.35))
+    np.testing.assert_allclose(swapped["bounce"], (1.35, 1.71))
+    wide = resonance_bands({"bounce": 0.5, "pitch": 2.0, "bending": 2.0})  # 2 b - m < 0, bending - 1.5 < b / 2
+    np.testing.assert_allclose(wide["bounce"], (0.25, 1.25))
+    np.testing.assert_allclose(wide["bending"], (1.0, 3.5))
+    for bands in (swapped, wide):
+        assert all(0 < lo < hi for lo, hi in bands.values())
 
 
 def test_dominant_band_names_the_band_of_each_spectrums_maximum_and_other_outside_them():

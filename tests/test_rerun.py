@@ -21,7 +21,7 @@ from pathlib import Path
 
 import nbformat
 import pytest
-from strategies import draw_vehicle_overrides
+from strategies import BENDING_HZ_RANGE, draw_vehicle_overrides
 
 import railride as rr
 from railride.chapter import is_paper_vehicle
@@ -53,7 +53,8 @@ def _texts(output) -> list[str]:
     if output.get("output_type") == "stream":
         return [output.get("text", "")]
     data = output.get("data", {})
-    return [v for k, v in data.items() if k.endswith(("text/plain", "text/html")) and isinstance(v, str)]
+    kinds = ("text/plain", "text/html", "text/markdown")
+    return [v for k, v in data.items() if k.endswith(kinds) and isinstance(v, str)]
 
 
 def _displayed(nb) -> list[str]:
@@ -120,7 +121,8 @@ def test_the_drawn_vehicles_differ_from_table1_in_every_drawn_field_and_from_eac
     table1 = rr.PAPER_VEHICLE.as_dict()
     for overrides in drawn:
         assert len(overrides) >= 10 and all(overrides[k] != table1[k] for k in overrides)
-        assert 6.5 <= rr.bending_frequency(rr.PAPER_VEHICLE.replace(**overrides)) <= 12.0
+        lo, hi = BENDING_HZ_RANGE
+        assert lo <= rr.bending_frequency(rr.PAPER_VEHICLE.replace(**overrides)) <= hi * (1 + 1e-9)
     assert len({json.dumps(d, sort_keys=True) for d in drawn}) == len(drawn)
     assert draw_vehicle_overrides(_seed(CHAPTERS[0])) == drawn[0], "the same seed must give the same vehicle"
 
@@ -152,7 +154,8 @@ def test_chapter_names_the_vehicle_it_runs_with_every_drawn_value(executed, chap
     for name, value in overrides.items():
         shown = re.findall(rf"\b{name} = ({NUMBER.pattern})", text)
         assert shown, f"{chapter.name} never displays '{name} = ...' for its vehicle"
-        assert float(shown[0]) == pytest.approx(value, rel=1e-9), f"{chapter.name}: {name} = {shown[0]}, ran {value}"
+        # shown at six significant digits (trailing zeros dropped), as railride.chapter.describe_vehicle prints
+        assert float(shown[0]) == significant(value, 6), f"{chapter.name}: {name} = {shown[0]}, ran {value}"
 
 
 @pytest.mark.parametrize("chapter", _per_chapter(CHAPTERS))
