@@ -523,11 +523,8 @@ def resonance_bands(freq: dict[str, float]) -> dict[str, tuple[float, float]]:
         raise ValueError(f"bounce and pitch frequencies coincide ({b!r} Hz): a peak cannot be named by its band")
     (low, f_low), (high, f_high) = sorted((("bounce", b), ("pitch", p)), key=lambda item: item[1])
     m = 0.5 * (b + p)
-    return {
-        low: (max(2 * f_low - m, 0.5 * f_low), m),
-        high: (m, 2 * f_high - m),
-        "bending": (max(c - 1.5, 0.5 * c), c + 1.5),
-    }  # type: ignore[return-value]
+    rigid = {low: (max(2 * f_low - m, 0.5 * f_low), m), high: (m, 2 * f_high - m)}
+    return {"bounce": rigid["bounce"], "pitch": rigid["pitch"], "bending": (max(c - 1.5, 0.5 * c), c + 1.5)}
 
 
 def dominant_band(f_hz: ArrayLike, psd: ArrayLike, bands: dict[str, tuple[float, float]]) -> NDArray[np.str_]:
