@@ -1,4 +1,4 @@
-"""Command line: ``python -m railride {comfort,modes,filtering,reproduce} …``.
+"""Command line: ``python -m railride {comfort,modes,filtering,claims,reproduce} …``.
 
 A user mistake (bad number, unknown track, bad vehicle file: any ``ValueError``
 or ``TypeError`` of the library) and a failure of the outside world (a folder
@@ -11,6 +11,10 @@ with status 141 (128 + SIGPIPE, as a C tool would). Only an unexpected internal
 failure (a bug) prints one line ``railride: internal error: …`` and exits with
 status 1. With standard error closed (``2>&-``) the line cannot be printed; the
 status is the same.
+
+``railride claims`` exits with status 0 once the claims are evaluated and
+printed, whatever the verdicts: a claim that does not hold (or does not apply
+to another vehicle) is a finding, not an error.
 """
 
 from __future__ import annotations
@@ -23,6 +27,7 @@ from collections.abc import Sequence
 from typing import NoReturn
 
 from railride._checks import MESSAGE_LIMIT, short
+from railride.claims.base import CHAPTERS
 from railride.comfort import DEFAULT_BANDS_HZ, comfort_category, comfort_index
 from railride.geometric import filtering_velocities
 from railride.modal import modes
@@ -198,6 +203,41 @@ def _cmd_filtering(args: argparse.Namespace) -> str:
     return "\n".join(lines)
 
 
+def _cmd_claims(args: argparse.Namespace) -> str:
+    """The verdict on each of the paper's claims for the vehicle (see :mod:`railride.claims`).
+
+    A selection that leaves no claim, or names a claim twice, is refused: its summary would count nothing, or
+    one claim twice.
+    """
+    from railride import claims
+
+    if args.ids is not None:
+        twice = sorted({i for i in args.ids if args.ids.count(i) > 1})
+        if twice:
+            raise ValueError(f"--ids names claim {short(twice[0], 60)!r} more than once")
+    vehicle = _vehicle(args.vehicle)
+    verdicts = claims.evaluate(vehicle, chapter=args.chapter, section=args.section, ids=args.ids)
+    if not verdicts:
+        where = f"chapter {args.chapter!r}" if args.chapter is not None else f"section {args.section}"
+        raise ValueError(f"none of the claims given with --ids is in {where}")
+    summary = claims.summary(verdicts)
+    if args.json:
+        counts = {s: sum(v.status == s for v in verdicts) for s in (claims.HOLDS, claims.WITHIN, claims.FAILS)}
+        counts[claims.NOT_APPLICABLE] = sum(v.status == claims.NOT_APPLICABLE for v in verdicts)
+        return _dumps(
+            {
+                "summary": summary,
+                "counts": counts,
+                "paper_vehicle": verdicts[0].paper_vehicle,
+                "chapter": args.chapter,
+                "section": args.section,
+                "claims": claims.records(verdicts),
+                "vehicle": vehicle.as_dict(),
+            }
+        )
+    return f"{claims.text_table(verdicts)}\n\n{summary}"
+
+
 def _cmd_reproduce(args: argparse.Namespace) -> str:
     """Every reproduced figure and table of the paper into ``--out`` (see :mod:`railride.reproduce`)."""
     import matplotlib
@@ -208,12 +248,12 @@ def _cmd_reproduce(args: argparse.Namespace) -> str:
     written = reproduce_all(args.out, _vehicle(args.vehicle), progress=None if sys.stderr is not None else False)
     if args.json:
         return _dumps({"out": args.out, "files": sorted(p.name for p in written)})
-    return f"wrote {len(written)} files to {args.out}: figures fig01-fig13 (PNG, PDF, CSV), table01, table02, scorecard"
+    return f"wrote {len(written)} files to {args.out}: figures fig01-fig13 (PNG, PDF, CSV), table01, table02, claims"
 
 
 def _parser() -> _Parser:
     parser = _Parser(prog="railride", description="Ride comfort and geometric filtering of a railway vehicle.")
-    sub = parser.add_subparsers(dest="command", required=True, metavar="{comfort,modes,filtering,reproduce}")
+    sub = parser.add_subparsers(dest="command", required=True, metavar="{comfort,modes,filtering,claims,reproduce}")
     common = _Parser(add_help=False)
     common.add_argument("--vehicle", metavar="FILE", help="JSON or TOML file of parameter overrides (SI units)")
     common.add_argument("--json", action="store_true", help="print JSON")
@@ -250,6 +290,20 @@ def _parser() -> _Parser:
     p.add_argument("--frequency", type=float, required=True, metavar="HZ", help="excitation frequency in Hz")
     p.add_argument("--nmax", type=int, default=15, metavar="N", help="largest n (default 15)")
     p.set_defaults(run=_cmd_filtering)
+
+    p = sub.add_parser(
+        "claims",
+        parents=[common],
+        help="the verdict on each claim of the paper, for the vehicle",
+        description="Evaluate the paper's claims for the vehicle (Table 1 by default) and print a table of verdicts "
+        "and a one-line summary. Exit status 0 once they are evaluated, whatever the verdicts: a claim that does not "
+        "hold is a finding, not an error.",
+    )
+    only = p.add_mutually_exclusive_group()
+    only.add_argument("--chapter", choices=CHAPTERS, default=None, help="only the claims this chapter discusses")
+    only.add_argument("--section", type=int, default=None, metavar="N", help="only the claims of section N (2-6)")
+    p.add_argument("--ids", nargs="+", default=None, metavar="ID", help="only these claims, in this order")
+    p.set_defaults(run=_cmd_claims)
 
     p = sub.add_parser("reproduce", parents=[common], help="write every reproduced figure and table of the paper")
     p.add_argument("--out", required=True, metavar="DIR", help="output folder (created if missing)")
@@ -296,7 +350,7 @@ def _quiet_stdout() -> None:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    """Run the command line ``railride {comfort,modes,filtering,reproduce}`` and print its result.
+    """Run the command line ``railride {comfort,modes,filtering,claims,reproduce}`` and print its result.
 
     Parameters
     ----------
@@ -306,7 +360,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     Returns
     -------
     int
-        The exit status: 0 once the result is printed; 141 if stdout is a pipe
+        The exit status: 0 once the result is printed (for ``claims`` whatever
+        the verdicts: a claim that does not hold is a finding); 141 if stdout is a pipe
         its reader closed (nothing more is printed); 1 after one line
         ``railride: internal error: ...`` for an unexpected failure (a bug).
 

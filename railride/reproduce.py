@@ -4,9 +4,10 @@
 For each paper figure it calls the same compute and plot functions as the book
 (:data:`railride.figures.PAPER_FIGURES`), so the export and the book cannot drift
 apart, and writes ``figNN.png``, ``figNN.pdf`` and the data behind it,
-``figNN.csv``; Tables 1 and 2 and the reproduction scorecard go to ``table01``,
-``table02`` and ``scorecard`` as CSV and Markdown. CSV files are byte-identical
-from one run to the next.
+``figNN.csv``; Tables 1 and 2 and the verdict on every claim of the paper
+(:func:`railride.claims.evaluate`, the table of ``railride claims``) go to
+``table01``, ``table02`` and ``claims`` as CSV and Markdown. CSV files are
+byte-identical from one run to the next.
 
 Nothing is left half-written: every file is written into a new folder beside
 the target (``.DIR.tmp-…``, in the same file system) and moved into place only
@@ -39,12 +40,12 @@ def _names() -> list[str]:
     from railride.figures import PAPER_FIGURES
 
     figures = [f"{key}.{ext}" for key in PAPER_FIGURES for ext in ("png", "pdf", "csv")]
-    return figures + [f"{table}.{ext}" for table in ("table01", "table02", "scorecard") for ext in ("csv", "md")]
+    return figures + [f"{table}.{ext}" for table in ("table01", "table02", "claims") for ext in ("csv", "md")]
 
 
 OUTPUT_NAMES: tuple[str, ...] = tuple(_names())
 """The files :func:`reproduce_all` writes, in order: ``figNN.png/.pdf/.csv`` for every paper figure, then the
-tables ``table01``, ``table02`` and ``scorecard`` as ``.csv`` and ``.md``."""
+tables ``table01``, ``table02`` and ``claims`` as ``.csv`` and ``.md``."""
 
 
 def _file(path: Path, write: Callable[[Path], object]) -> None:
@@ -59,11 +60,11 @@ def _writers(vehicle: Vehicle) -> list[Callable[[Path], list[Path]]]:
     """One writer per item, in order; a writer takes the output folder and returns the files it wrote."""
     import matplotlib.pyplot as plt
 
+    from railride import claims
     from railride.figures import PAPER_FIGURES
     from railride.figures.base import markdown_table, write_csv
     from railride.figures.comfort import table2_columns
     from railride.figures.model import table1_columns
-    from railride.paper import scorecard_columns
     from railride.plotting import house_style
 
     def figure(key: str) -> Callable[[Path], list[Path]]:
@@ -100,7 +101,7 @@ def _writers(vehicle: Vehicle) -> list[Callable[[Path], list[Path]]]:
     return [figure(key) for key in PAPER_FIGURES] + [
         table("table01", lambda: table1_columns(vehicle)),
         table("table02", table2_columns),
-        table("scorecard", lambda: scorecard_columns(vehicle)),
+        table("claims", lambda: claims.columns(claims.evaluate(vehicle))),
     ]
 
 
@@ -184,7 +185,7 @@ def reproduce_all(out_dir: str | Path, vehicle: Vehicle = PAPER_VEHICLE, *, prog
         :data:`OUTPUT_NAMES` in it are replaced and every other file is left alone.
     vehicle : Vehicle
         The vehicle to compute for. For a vehicle other than Table 1 the
-        scorecard's verdict column says that the paper's values do not apply.
+        claims about Table 1's own numbers say that they do not apply (``claims.csv``).
     progress : bool, optional
         Show a progress bar on stderr; by default only when stderr is a terminal.
 

@@ -2,7 +2,8 @@
 
 ``reproduce`` runs twice per session (module fixtures, one xdist group): once for Table 1, as ``--json``, and once
 for another vehicle. The values in its CSV files are checked against the library's own functions called here
-(``comfort_index``, ``acceleration_psd``, ``weighting_gain``, ``filtering_velocities``, the vehicle's fields), and
+(``comfort_index``, ``acceleration_psd``, ``weighting_gain``, ``filtering_velocities``, the vehicle's fields,
+``claims.evaluate``), and
 every CSV and Markdown file against the same data computed again in this process, byte for byte.
 """
 
@@ -16,6 +17,7 @@ import numpy as np
 import pytest
 
 import railride as rr
+from railride import claims
 from railride.figures import PAPER_FIGURES
 from railride.figures.base import markdown_table, write_csv
 from railride.paper import PAPER_ITEMS
@@ -38,6 +40,12 @@ def table1_run(tmp_path_factory, run_cli):
     """``railride reproduce --out DIR --json`` for Table 1: (the folder, the JSON document it printed)."""
     out = tmp_path_factory.mktemp("reproduce") / "out"
     return out, json.loads(_run(run_cli, out, "--json").stdout)
+
+
+@pytest.fixture(scope="module")
+def table1_verdicts():
+    """``claims.evaluate`` for Table 1, called here (what ``claims.csv`` must hold)."""
+    return claims.evaluate(rr.PAPER_VEHICLE)
 
 
 @pytest.fixture(scope="module")
@@ -69,7 +77,7 @@ def test_reproduce_writes_png_pdf_and_csv_of_every_figure_and_csv_and_markdown_o
     names = {p.name for p in out.iterdir()}
     for key in FIGURE_KEYS:
         assert {f"{key}.png", f"{key}.pdf", f"{key}.csv"} <= names, key
-    for table in ("table01", "table02", "scorecard"):
+    for table in ("table01", "table02", "claims"):
         assert {f"{table}.csv", f"{table}.md"} <= names, table
     assert all((out / n).stat().st_size > 0 for n in names)
     assert all((out / n).read_bytes().startswith(b"\x89PNG") for n in names if n.endswith(".png"))
@@ -81,18 +89,19 @@ def test_reproduce_json_lists_exactly_the_files_it_wrote(table1_run):
     assert sorted(doc["files"]) == sorted(p.name for p in out.iterdir())
 
 
-def test_every_csv_and_markdown_file_equals_the_data_computed_again_byte_for_byte(table1_run, tmp_path):
+def test_every_csv_and_markdown_file_equals_the_data_computed_again_byte_for_byte(
+    table1_run, table1_verdicts, tmp_path
+):
     """Reproducible (no unseeded draw, no order that varies) and the very data the book plots, figure by figure."""
     from railride.figures.comfort import table2_columns
     from railride.figures.model import table1_columns
-    from railride.paper import scorecard_columns
 
     out, _ = table1_run
     again = {key: item.data(rr.PAPER_VEHICLE).columns() for key, item in PAPER_FIGURES.items()}
     tables = {
         "table01": table1_columns(rr.PAPER_VEHICLE),
         "table02": table2_columns(),
-        "scorecard": scorecard_columns(rr.PAPER_VEHICLE),
+        "claims": claims.columns(table1_verdicts),
     }
     for name, columns in {**again, **tables}.items():
         write_csv(columns, tmp_path / f"{name}.csv")
@@ -195,17 +204,50 @@ def _shown_equals(text: str, value: float) -> bool:
     return math.isclose(float(text), value, rel_tol=0, abs_tol=0.5 * 10.0 ** (exponent - decimals) * (1 + 1e-9))
 
 
-def test_scorecard_csv_holds_the_values_the_library_reproduces(table1_run):
-    rows = _rows(table1_run[0] / "scorecard.csv")
-    assert {r["id"] for r in rows} == {e.id for e in rr.paper.published_values()}
-    for r in rows:
-        assert _shown_equals(r["ours"], rr.paper.reproduce(r["id"])), (r["id"], r["ours"])
+def _claims_agree(rows, verdicts):
+    """Row by row: the claim, our value at the precision shown, and the verdict, as ``claims.evaluate`` gives them."""
+    assert [r["id"] for r in rows] == [v.claim.id for v in verdicts]
+    for r, v in zip(rows, verdicts, strict=True):
+        assert r["section"] == str(v.claim.section) and r["claim"] == v.claim.statement, r["id"]
+        assert r["verdict"].split(";")[0] == v.status, (r["id"], r["verdict"], v.status)
+        if v.finding.value is None:
+            assert r["ours"] == "—", r["id"]
+        else:  # "1.175 Hz", "2.31e9 N m2", "-2.18 dB", "1.23"; a share as "71 %"
+            scale = 100 if v.claim.unit == "fraction" else 1
+            number, *unit = r["ours"].split(maxsplit=1)
+            assert unit == ([] if v.claim.unit == "" else ["%" if scale == 100 else v.claim.unit]), r["ours"]
+            assert _shown_equals(number, scale * v.finding.value), (r["id"], r["ours"], v.finding.value)
 
 
-def test_another_vehicle_reaches_every_file_and_its_scorecard_says_the_paper_does_not_apply(other_run, table1_run):
+def test_claims_csv_holds_every_claim_with_the_value_and_verdict_claims_evaluate_gives(table1_run, table1_verdicts):
+    rows = _rows(table1_run[0] / "claims.csv")
+    assert [r["id"] for r in rows] == [c.id for c in claims.all_claims()]
+    _claims_agree(rows, table1_verdicts)
+
+
+@pytest.mark.parametrize("which", ["table1", "other"])
+def test_claims_csv_holds_the_comfort_index_and_bounce_frequency_the_library_computes(table1_run, other_run, which):
+    out, vehicle = (table1_run[0], rr.PAPER_VEHICLE) if which == "table1" else other_run
+    ours = {r["id"]: r["ours"] for r in _rows(out / "claims.csv")}
+    ci = rr.comfort_index(vehicle, 250.0, "low")
+    for point in rr.POINTS:
+        assert _shown_equals(ours[f"n-mv-{point.lower()}-250"], getattr(ci, point)), point
+    f_hz, unit = ours["f-bounce"].split()
+    assert unit == "Hz" and _shown_equals(f_hz, rr.natural_frequencies(vehicle)["carbody bounce"])
+
+
+def test_another_vehicle_reaches_every_file_and_its_claims_about_table_1_do_not_apply(other_run, table1_run):
     out, vehicle = other_run
-    verdicts = {row["verdict"] for row in _rows(out / "scorecard.csv")}
-    assert verdicts == {"paper's value does not apply (not the vehicle of Table 1)"}
+    rows = _rows(out / "claims.csv")
+    assert [r["id"] for r in rows] == [c.id for c in claims.all_claims()]
+    for r in rows:
+        about_table1 = claims.get_claim(r["id"]).applies == "table1"
+        assert r["verdict"].startswith("does not apply") == about_table1, (r["id"], r["verdict"])
+        if not about_table1:
+            assert r["verdict"].split(";")[0] in ("holds", "holds within the tolerance", "does not hold"), r["id"]
+        assert r["note"] == "", r["id"]  # the notes explain the verdicts for Table 1
+    assert any(r["verdict"].startswith("does not apply") for r in rows)
+    assert any(not r["verdict"].startswith("does not apply") for r in rows)
     _table1_agrees(out / "table01.csv", vehicle)
     row = _row(_rows(out / "fig12.csv"), speed_kmh=250.0)
     ci = rr.comfort_index(vehicle, 250.0, "low")
@@ -227,3 +269,17 @@ def test_reproduce_refuses_an_output_path_that_is_a_file(tmp_path, capsys):
     assert exc.value.code == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and err[0].startswith("railride: error: output folder")
+
+
+def test_a_negative_zero_is_written_as_0_in_csv_and_markdown_and_a_tiny_negative_keeps_its_sign(tmp_path):
+    values = [-0.0, np.float32(-0.0), np.float64(-0.0), -1e-300, 0.0, -2.5]
+    write_csv({"x": values}, tmp_path / "z.csv")
+    assert (tmp_path / "z.csv").read_text(encoding="utf-8") == "x\n0\n0\n0\n-1e-300\n0\n-2.5\n"
+    assert markdown_table({"x": values}).splitlines()[2:] == [
+        "| 0 |",
+        "| 0 |",
+        "| 0 |",
+        "| -1e-300 |",
+        "| 0 |",
+        "| -2.5 |",
+    ]

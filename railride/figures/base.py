@@ -19,6 +19,7 @@ from typing import Any, Protocol
 import numpy as np
 from numpy.typing import ArrayLike
 
+from railride.formatting import significant
 from railride.vehicle import Vehicle
 
 __all__ = ["FigureData", "PaperFigure", "write_csv", "markdown_table"]
@@ -78,16 +79,22 @@ class PaperFigure:
     plot: Callable[[Any], Any]
 
 
+_CSV_DIGITS = 10
+"""Significant digits of a float in a CSV or Markdown table (:func:`write_csv`, :func:`markdown_table`)."""
+
+
 def _cell(value: Any) -> str:
+    """One table cell: a float with ``_CSV_DIGITS`` significant digits and never ``-0``; anything else as text."""
     if isinstance(value, (float, np.floating)):
-        return f"{float(value):.10g}"
+        return f"{significant(float(value), _CSV_DIGITS):.{_CSV_DIGITS}g}"
     return str(value)
 
 
 def write_csv(columns: Mapping[str, ArrayLike], path: str | Path) -> None:
     """Write equal-length ``columns`` to ``path`` as CSV, floats with 10 significant digits (byte-identical reruns).
 
-    One header row of column names, then one row per entry; ``\n`` line ends, UTF-8.
+    One header row of column names, then one row per entry; ``\n`` line ends, UTF-8; a zero is written ``0``,
+    never ``-0``.
 
     Parameters
     ----------
