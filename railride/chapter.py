@@ -1,12 +1,13 @@
-"""What every chapter of the book does first and last: its vehicle, its shared style, its glued numbers.
+"""What every chapter of the book does first and last: its vehicle, its sentences, figures and tables.
 
 The book's chapters are notebooks whose first code cell (tagged ``parameters``,
 the papermill convention) names their inputs, at least ``vehicle_file``: a
 JSON/TOML override file in the format of the command line's ``--vehicle``, or
 ``None`` for the paper's Table 1. The functions here turn those parameters
-into a vehicle, say in words which vehicle a chapter runs, glue the numbers
-the prose quotes (one dict per section) and compare with the paper only where
-the paper's values apply: to the vehicle of Table 1.
+into a vehicle, say in words which vehicle a chapter runs, show a sentence,
+a figure or a table where it is computed, and render the verdicts on the
+paper's claims (:mod:`railride.claims`; for a vehicle other than Table 1 the
+claims about its own numbers do not apply).
 
 Nothing here is physics; it keeps the notebooks short and uniform.
 """
@@ -17,10 +18,6 @@ from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
-import numpy as np
-
-from railride.formatting import sig, significant
-from railride.paper import NOT_APPLICABLE, Comparison, assert_reproduced, published_values, reproduce
 from railride.vehicle import PAPER_VEHICLE, Vehicle, checked_vehicle, vehicle_from_file
 
 __all__ = [
@@ -29,14 +26,9 @@ __all__ = [
     "show",
     "claims_table",
     "claims_notes",
-    "setup",
     "chapter_vehicle",
-    "is_paper_vehicle",
     "vehicle_changes",
     "describe_vehicle",
-    "GLUED_DIGITS",
-    "glue_values",
-    "compare_with_paper",
     "html_table",
 ]
 
@@ -206,27 +198,6 @@ def claims_notes(verdicts: Any) -> Any:
     return Markdown("\n".join(lines) if lines else "No notes.")
 
 
-def setup() -> None:
-    """Show every table cell in full (no "..." truncation) in the chapters that still print DataFrames.
-
-    Transitional: the figures keep their style in a context (:func:`railride.plotting.styled`), so nothing
-    else is set.
-
-    Examples
-    --------
-    >>> import pandas as pd
-    >>> with pd.option_context("display.max_colwidth", 50):
-    ...     setup()
-    ...     pd.get_option("display.max_colwidth") is None
-    True
-    """
-    import pandas as pd
-
-    pd.set_option("display.max_colwidth", None)
-    pd.set_option("display.max_columns", None)
-    pd.set_option("display.width", 200)
-
-
 def chapter_vehicle(vehicle_file: str | Path | None) -> Vehicle:
     """The vehicle a chapter runs: Table 1, or Table 1 with the overrides of ``vehicle_file``.
 
@@ -259,32 +230,6 @@ def chapter_vehicle(vehicle_file: str | Path | None) -> Vehicle:
     return vehicle_from_file(vehicle_file)
 
 
-def is_paper_vehicle(vehicle: Vehicle) -> bool:
-    """Whether ``vehicle`` has exactly the parameters of Table 1 (with the library's bending damping).
-
-    Parameters
-    ----------
-    vehicle : Vehicle
-
-    Returns
-    -------
-    bool
-        True only if every field equals that of :data:`~railride.PAPER_VEHICLE`.
-
-    Raises
-    ------
-    TypeError
-        If ``vehicle`` is not a :class:`~railride.Vehicle`.
-
-    Examples
-    --------
-    >>> is_paper_vehicle(PAPER_VEHICLE), is_paper_vehicle(PAPER_VEHICLE.replace(carbody_mass=40e3))
-    (True, False)
-    """
-    checked_vehicle("vehicle", vehicle)
-    return vehicle == PAPER_VEHICLE
-
-
 def vehicle_changes(vehicle: Vehicle) -> dict[str, tuple[float, float]]:
     """Fields where ``vehicle`` differs from Table 1: name -> (this vehicle's value, Table 1's value).
 
@@ -313,7 +258,7 @@ def vehicle_changes(vehicle: Vehicle) -> dict[str, tuple[float, float]]:
 
 
 def describe_vehicle(vehicle: Vehicle) -> str:
-    """One sentence naming the vehicle a chapter runs, for its prose (glued as text).
+    """One sentence naming the vehicle a chapter runs, for its prose (shown with :func:`say`).
 
     Parameters
     ----------
@@ -343,162 +288,8 @@ def describe_vehicle(vehicle: Vehicle) -> str:
     return f"a vehicle other than the paper's: Table 1 with {listed}"
 
 
-GLUED_DIGITS = 7
-"""Significant digits of every number :func:`glue_values` glues.
-
-Far above the last-bit differences between CPUs (LAPACK and BLAS kernels differ
-in the 15th or 16th digit), so the stored notebooks hold the same glued text on
-every machine; and two digits above the most any chapter's prose formats
-(``.4f`` of a value near 1, ``.4g``), so rounding once more for the prose gives
-what the unrounded value would.
-"""
-
-
-def _plain(name: str, value: Any) -> Any:
-    if isinstance(value, (bool, np.bool_)):
-        raise TypeError(f"glued value {name!r} is a bool; glue a number or a string")
-    if isinstance(value, (int, np.integer)):
-        return int(value)
-    if isinstance(value, (float, np.floating)):
-        out = float(value)
-        if not np.isfinite(out):
-            raise ValueError(f"glued value {name!r} is not finite: {out!r}")
-        return out
-    if isinstance(value, str):
-        return value
-    raise TypeError(f"glued value {name!r} must be a number or a string, got {type(value).__name__}")
-
-
-def glue_values(values: Mapping[str, Any], *, digits: int = 4) -> str:
-    """Glue every ``name: value`` of ``values`` for the prose (myst-nb ``{glue:text}``) and list them.
-
-    Numbers are glued as plain Python ``int``/``float`` (so ``{glue:text}`name:.2f``` formats
-    them), a float rounded to :data:`GLUED_DIGITS` significant digits and never a
-    negative zero (:func:`railride.formatting.significant`); strings as text. The
-    returned listing, one ``name = value`` per line rounded to ``digits``
-    significant digits, is what the chapter prints in a cell hidden in the HTML
-    (tag ``remove-cell``; glued values survive it): nbval compares it, so a
-    changed number is reported by name.
-
-    Parameters
-    ----------
-    values : mapping of str to number or str
-        Glue keys and values; keys must be unique across the whole book.
-    digits : int
-        Significant digits of the listing.
-
-    Returns
-    -------
-    str
-        The listing, sorted by name.
-
-    Raises
-    ------
-    TypeError
-        If a value is not a number or a string (a bool is refused).
-    ValueError
-        If a number is not finite.
-
-    Examples
-    --------
-    Skipped as a doctest: outside a Jupyter kernel myst-nb's ``glue`` prints each raw value.
-
-    >>> print(glue_values({"f_bounce_hz": 1.1748, "n_points": 3}, digits=3))  # doctest: +SKIP
-    f_bounce_hz = 1.17
-    n_points = 3
-
-    The value glued for a float:
-
-    >>> significant(274.3481592795823, GLUED_DIGITS), significant(-0.0, GLUED_DIGITS)
-    (274.3482, 0.0)
-    """
-    from myst_nb import glue
-
-    lines = []
-    for name in sorted(values):
-        value = _plain(name, values[name])
-        if isinstance(value, float):
-            glue(name, significant(value, GLUED_DIGITS), display=False)
-            shown = sig(value, digits)
-        else:
-            glue(name, value, display=False)
-            shown = str(value)
-        lines.append(f"{name} = {shown}")
-    return "\n".join(lines)
-
-
-def compare_with_paper(vehicle: Vehicle, *entry_ids: str) -> Any:
-    """Our values of published quantities, compared with the paper's only for the paper's vehicle.
-
-    For the vehicle of Table 1 the comparison is enforced (``AssertionError``
-    naming every entry outside its recorded tolerance, see
-    :func:`railride.paper.assert_reproduced`) and a table with the paper's
-    value, ours, the deviation and the verdict is returned. For any other
-    vehicle the paper's values do not apply: the table shows our values only,
-    and its verdict column says so.
-
-    Parameters
-    ----------
-    vehicle : Vehicle
-    *entry_ids : str
-        Ids of ``data/published.toml`` (see :func:`railride.paper.published_values`).
-
-    Returns
-    -------
-    pandas.DataFrame
-        One row per entry, indexed by the quantity. For another vehicle one
-        line is also printed: "The paper's values do not apply: ...".
-
-    Raises
-    ------
-    ValueError
-        For an unknown id.
-    AssertionError
-        For the paper's vehicle, if a value is no longer reproduced as recorded.
-    TypeError
-        If ``vehicle`` is not a :class:`~railride.Vehicle`.
-
-    Examples
-    --------
-    >>> compare_with_paper(PAPER_VEHICLE, "f_bounce")["verdict"].tolist()
-    ['reproduced (+0.4 %)']
-    >>> table = compare_with_paper(PAPER_VEHICLE.replace(carbody_mass=40e3), "f_bounce")
-    The paper's values do not apply: this chapter runs a vehicle other than the paper's: ...
-    >>> table["ours"].tolist()
-    ['1.083']
-    """
-    import pandas as pd
-
-    by_id = {e.id: e for e in published_values()}
-    unknown = [i for i in entry_ids if i not in by_id]
-    if unknown:
-        raise ValueError(f"no published value with id(s) {', '.join(unknown)}")
-    if is_paper_vehicle(vehicle):
-        rows: list[Comparison] = assert_reproduced(*entry_ids)
-        table = pd.DataFrame(
-            {
-                "paper": [f"{c.entry.value:.4g}" for c in rows],
-                "ours": [f"{c.ours:.4g}" for c in rows],
-                "unit": [c.entry.unit for c in rows],
-                "verdict": [c.verdict for c in rows],
-            },
-            index=pd.Index([c.entry.quantity for c in rows], name="quantity"),
-        )
-        return table
-    print(f"The paper's values do not apply: this chapter runs {describe_vehicle(vehicle)}.")
-    ours = [reproduce(i, vehicle) for i in entry_ids]
-    return pd.DataFrame(
-        {
-            "ours": [f"{x:.4g}" for x in ours],
-            "unit": [by_id[i].unit for i in entry_ids],
-            "verdict": [NOT_APPLICABLE] * len(entry_ids),
-        },
-        index=pd.Index([by_id[i].quantity for i in entry_ids], name="quantity"),
-    )
-
-
 def html_table(columns: Mapping[str, Any]) -> Any:
-    """A table without an index column, as HTML for the book (glue it and show it with ``{glue:figure}``).
+    """A table without an index column, as HTML for the book (the last expression of its cell, or displayed).
 
     Parameters
     ----------

@@ -9,6 +9,7 @@ import numpy as np  # noqa: E402
 import pytest  # noqa: E402
 
 import railride as rr  # noqa: E402
+from railride import claims  # noqa: E402
 from railride.figures import PAPER_FIGURES  # noqa: E402
 from railride.figures import filtering as F  # noqa: E402
 from railride.figures.base import write_csv  # noqa: E402
@@ -88,12 +89,12 @@ def test_figs07_08_hold_the_filtering_velocities_at_the_vehicles_resonance_frequ
 
 
 def test_figs07_08_draw_the_texts_bounds_only_for_the_vehicle_of_table_1():
-    value = {e.id: e.value for e in rr.paper.published_values()}
+    value = claims.paper_value
     assert F.fig07_data(V).bounds[28] == (
-        (value["v_bogie_rigid_max"], "pitch"),
-        (value["v_bogie_bending_second"], "bending"),
+        (value("v-bogie-rigid-max"), "pitch"),
+        (value("v-bogie-bending-second"), "bending"),
     )
-    assert [b for b, _ in F.fig08_data(V).bounds[30]] == [value[f"v_eq30_{n}"] for n in ("bounce", "pitch", "bending")]
+    assert [b for b, _ in F.fig08_data(V).bounds[30]] == [value(f"v-eq30-{n}") for n in ("bounce", "pitch", "bending")]
     assert F.fig07_data(STIFF).bounds == {28: (), 29: ()}
     assert F.fig08_data(STIFF).bounds == {30: (), 31: ()}
 

@@ -1,67 +1,83 @@
-"""The paper's published numbers (railride/data/published.toml), each against ours with its stated tolerance."""
+"""The paper as data (railride.paper): its figures and tables, its resonance frequencies, its vehicle, its errata.
+
+The paper's numbers and statements, with their verdicts, are tested in tests/test_claims*.py.
+"""
+
+import tomllib
+from pathlib import Path
 
 import pytest
 
+import railride as rr
 from railride import paper
 
-ENTRIES = paper.published_values()
-TIGHT = 0.03
+ROOT = Path(__file__).resolve().parents[1]
+ERRATA_TOML = ROOT / "railride" / "data" / "errata.toml"
 
 
-@pytest.mark.parametrize("entry", ENTRIES, ids=[e.id for e in ENTRIES])
-def test_published_value_is_reproduced_within_its_tolerance(entry):
-    result = paper.compare(entry, paper.reproduce(entry.id))
-    assert result.passed, (
-        f"{entry.id} ({entry.where}): paper {entry.value:g} {entry.unit}, ours {result.ours:.6g}, "
-        f"deviation {100 * result.deviation:+.2f} % beyond {100 * entry.rel_tol:.1f} %"
-    )
+def test_every_figure_and_table_of_the_paper_is_listed_once():
+    assert sorted(paper.PAPER_ITEMS) == sorted([f"fig-{n}" for n in range(1, 14)] + ["table-1", "table-2"])
+    assert all(title.strip() for title in paper.PAPER_ITEMS.values())
 
 
-@pytest.mark.parametrize("entry", ENTRIES, ids=[e.id for e in ENTRIES])
-def test_tolerances_are_tight_and_every_known_deviation_is_explained(entry):
-    assert entry.rel_tol <= TIGHT, f"{entry.id}: tolerance {entry.rel_tol} is not tight"
-    if entry.known_deviation is not None:
-        assert len(entry.reason) > 40, f"{entry.id}: a known deviation needs its reason"
+def test_the_vehicle_of_table_1_is_the_paper_vehicle_and_any_changed_field_makes_another():
+    assert paper.is_paper_vehicle(rr.PAPER_VEHICLE)
+    assert paper.is_paper_vehicle(rr.Vehicle(**rr.PAPER_VEHICLE.as_dict()))  # equal values, another object
+    for name, value in rr.PAPER_VEHICLE.as_dict().items():
+        assert not paper.is_paper_vehicle(rr.PAPER_VEHICLE.replace(**{name: value * 1.01})), name
 
 
-@pytest.mark.parametrize("entry", [e for e in ENTRIES if e.known_deviation is not None], ids=lambda e: e.id)
-def test_every_recorded_deviation_in_the_toml_lies_beyond_the_tight_tolerance(entry):
-    # The TOML's own numbers: a recorded deviation is one no tight tolerance would pass (an upper bound: exceeded).
-    # That the computed value still shows it is the first test's check (compare() with the known deviation fails
-    # a value that a fix brought back to the paper, so the note cannot go stale).
-    if entry.comparison == "upper_bound":
-        assert entry.known_deviation > 0
-    else:
-        assert abs(entry.known_deviation) > TIGHT
+@pytest.mark.parametrize("not_a_vehicle", ["paper", None, rr.PAPER_VEHICLE.as_dict()])
+def test_is_paper_vehicle_refuses_what_is_not_a_vehicle(not_a_vehicle):
+    with pytest.raises(TypeError, match="vehicle"):
+        paper.is_paper_vehicle(not_a_vehicle)
 
 
-def test_every_published_value_has_a_reproduction_and_location():
-    for e in ENTRIES:
-        assert e.where and e.quantity and e.unit
-        assert e.comparison in {"value", "upper_bound", "majority"}
-    assert len({e.id for e in ENTRIES}) == len(ENTRIES)
+def test_resonance_frequencies_of_table_1_are_the_frequencies_the_paper_evaluates_figs_7_and_8_at():
+    assert paper.resonance_frequencies(rr.PAPER_VEHICLE) == {"bounce": 1.17, "pitch": 1.53, "bending": 8.0}
 
 
-def test_comparison_fails_outside_the_tolerance():
-    entry = paper.Published("x", "q", 2.0, "-", "nowhere", "value", 0.01)
-    assert paper.compare(entry, 2.01).passed
-    assert not paper.compare(entry, 2.1).passed
-    bound = paper.Published("y", "q", 50.0, "km/h", "nowhere", "upper_bound", 0.0)
-    assert paper.compare(bound, 49.0).passed and not paper.compare(bound, 50.5).passed
-    known = paper.Published("z", "q", 2.0, "-", "nowhere", "value", 0.01, "a reason", known_deviation=0.1)
-    assert paper.compare(known, 2.2).passed
-    assert not paper.compare(known, 2.0).passed  # back at the paper's value: the note is now wrong
-    assert not paper.compare(known, 2.3).passed
+@pytest.mark.parametrize("path", sorted((ROOT / "tests" / "data" / "vehicles").glob("*.toml")), ids=lambda p: p.stem)
+def test_resonance_frequencies_of_another_vehicle_are_its_own_carbody_modes(path):
+    vehicle = rr.vehicle_from_file(path)
+    modes = {m.name: m.frequency_hz for m in rr.modes(vehicle)}
+    got = paper.resonance_frequencies(vehicle)
+    assert got == {k: modes[f"carbody {k}"] for k in ("bounce", "pitch", "bending")}
+    assert got != paper.resonance_frequencies(rr.PAPER_VEHICLE)
 
 
-def test_assert_reproduced_raises_with_the_deviation_for_a_wrong_vehicle():
-    from railride import PAPER_VEHICLE
+def test_errata_are_the_entries_of_errata_toml_in_file_order():
+    entries = tomllib.loads(ERRATA_TOML.read_text(encoding="utf-8"))["erratum"]
+    assert [e.location for e in paper.ERRATA] == [e["location"] for e in entries]
+    for erratum, entry in zip(paper.ERRATA, entries, strict=True):
+        assert (erratum.printed, erratum.implemented, erratum.evidence) == (
+            entry["printed"],
+            entry["implemented"],
+            entry["evidence"],
+        )
 
-    soft = PAPER_VEHICLE.replace(secondary_vertical_stiffness=0.6e6)
-    with pytest.raises(AssertionError, match="f_bounce: ours"):
-        paper.assert_reproduced("f_bounce", vehicle=soft)
+
+def test_every_erratum_says_where_what_is_printed_what_is_used_and_why():
+    assert len({e.location for e in paper.ERRATA}) == len(paper.ERRATA) >= 6
+    for e in paper.ERRATA:
+        assert e.location and e.printed and e.implemented, e
+        assert e.printed != e.implemented, e.location
+        assert len(e.evidence.split()) >= 5 and e.evidence.endswith("."), f"{e.location}: an erratum needs its evidence"
 
 
-def test_unknown_published_id_is_refused():
-    with pytest.raises(ValueError, match="no published value"):
-        paper.reproduce("n_mv_D_250")
+def test_errata_columns_hold_one_row_per_erratum():
+    cols = paper.errata_columns()
+    assert list(cols) == ["location", "printed", "implemented", "evidence"]
+    assert cols["location"] == [e.location for e in paper.ERRATA]
+    assert cols["evidence"] == [e.evidence for e in paper.ERRATA]
+
+
+def test_every_data_file_of_the_library_is_in_the_package_data():
+    """A file of railride/data/ the globs of pyproject.toml miss would be absent from an installed package."""
+    globs = tomllib.loads((ROOT / "pyproject.toml").read_text(encoding="utf-8"))["tool"]["setuptools"]["package-data"]
+    package = ROOT / "railride"
+    shipped = {p for pattern in globs["railride"] for p in package.glob(pattern)}
+    data = {p for p in (package / "data").rglob("*") if p.is_file()}
+    assert data, "no data files found"
+    assert data <= shipped, sorted(str(p.relative_to(package)) for p in data - shipped)
+    assert (package / "data" / "claims" / "results.toml") in shipped

@@ -24,13 +24,13 @@ import pytest
 from strategies import draw_vehicle_overrides
 
 import railride as rr
-from railride.chapter import is_paper_vehicle
+from railride.claims import NOT_APPLICABLE
 from railride.formatting import significant
+from railride.paper import is_paper_vehicle
 from railride.vehicle import vehicle_from_file
 
 ROOT = Path(__file__).resolve().parents[1]
 CHAPTERS = sorted((ROOT / "book").glob("*.ipynb"))
-NOT_APPLICABLE = ("paper's values do not apply", "Not applicable to this vehicle")
 EXAMPLE_VEHICLES = sorted((ROOT / "tests" / "data" / "vehicles").glob("*.toml"))
 
 
@@ -164,9 +164,9 @@ def test_chapter_follows_its_vehicle_and_says_the_paper_does_not_apply_where_it_
     differ = [i for i, (a, b) in enumerate(zip(ran, table1, strict=True)) if _displayed_cell(a) != _displayed_cell(b)]
     assert len(differ) >= 2, f"{chapter.name}: only code cells {differ} display anything else than for Table 1"
     source = chapter.read_text(encoding="utf-8")
-    if "compare_with_paper" in source or "scorecard_columns" in source:
+    if "claims.evaluate" in source:
         text = "\n".join(_displayed(nb))
-        assert any(p in text for p in NOT_APPLICABLE), f"{chapter.name} never says the paper's values do not apply"
+        assert NOT_APPLICABLE in text, f"{chapter.name} never says a claim about Table 1 does not apply"
 
 
 def _displayed_cell(cell) -> list[str]:
