@@ -301,7 +301,7 @@ def _parser() -> _Parser:
     )
     only = p.add_mutually_exclusive_group()
     only.add_argument("--chapter", choices=CHAPTERS, default=None, help="only the claims this chapter discusses")
-    only.add_argument("--section", type=int, default=None, metavar="N", help="only the claims of section N (2-6)")
+    only.add_argument("--section", type=int, metavar="N", help="only the claims of section N (of the paper)")
     p.add_argument("--ids", nargs="+", default=None, metavar="ID", help="only these claims, in this order")
     p.set_defaults(run=_cmd_claims)
 
