@@ -107,7 +107,8 @@ def test_stored_notebook_and_its_text_source_are_what_jupyterlab_saves(source):
 
 # --- JupyterLab in Chromium -----------------------------------------------------------------------------------------
 
-# Run in the page once the notebook is open: wait until every Markdown cell is rendered and every image decoded,
+# Run in the page once the notebook is open: wait until every Markdown cell is rendered (jupyterlab-myst renders a
+# cell into .myst, JupyterLab into .jp-MarkdownOutput) and every image decoded,
 # then report per check what a reader would see wrong. FIGURE_CELLS: indexes of the cells with a stored image.
 INSPECT_JS = r"""
 (async (figureCells) => {
@@ -115,7 +116,7 @@ INSPECT_JS = r"""
   const cells = panel.content.widgets;
   const deadline = Date.now() + 60000;
   const rendered = () => cells.every(w => w.model.type !== 'markdown'
-      || (w.rendered && w.node.querySelector('.jp-MarkdownOutput')));
+      || (w.rendered && w.node.querySelector('.jp-MarkdownOutput, .myst')));
   while (!rendered() && Date.now() < deadline) await new Promise(r => setTimeout(r, 100));
   await new Promise(r => setTimeout(r, 500));
   await Promise.all([...panel.node.querySelectorAll('img')].map(i => i.decode().catch(() => null)));
@@ -137,7 +138,7 @@ INSPECT_JS = r"""
   };
   const pattern = new RegExp(RAW_PROSE, 'g');
   cells.forEach((w, i) => {
-    const prose = w.model.type === 'markdown' ? [w.node.querySelector('.jp-MarkdownOutput')]
+    const prose = w.model.type === 'markdown' ? [w.node.querySelector('.jp-MarkdownOutput, .myst')]
       : [...w.node.querySelectorAll('.jp-OutputArea-output')].filter(o => /Markdown/.test(o.className));
     if (w.model.type === 'markdown') unknown(w.fragmentMDAST, i);
     for (const el of prose.filter(Boolean)) {
