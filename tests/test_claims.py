@@ -259,3 +259,10 @@ def test_the_paper_value_of_a_claim_is_its_number():
 def test_every_verdict_serialises_to_strict_json(paper_verdicts):
     for v in paper_verdicts.values():
         json.dumps({"ours": v.finding.value, "text": v.text, "paper": v.claim.paper}, allow_nan=False)
+
+
+def test_the_readme_quotes_the_verdict_the_claims_give_for_table_1(paper_verdicts):
+    from pathlib import Path
+
+    readme = (Path(__file__).resolve().parents[1] / "README.md").read_text(encoding="utf-8")
+    assert f"\n{claims.summary(list(paper_verdicts.values()))}\n" in readme, "README.md: update the summary line of the claims"

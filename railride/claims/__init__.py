@@ -6,7 +6,7 @@ words, how it is computed, the criterion, the paper's value) and a function in
 the chapter's module here (``model``, ``comfort``, ``filtering``, ``results``)
 that computes our value from an :class:`Evidence`. :func:`evaluate` judges
 them for the paper's vehicle or any other; the book's chapters, the intro's
-scorecard, ``railride claims`` and ``railride reproduce`` all render the same
+table of every claim, ``railride claims`` and ``railride reproduce`` render the same
 verdicts.
 
 >>> from railride import claims
