@@ -17,7 +17,7 @@ V = rr.PAPER_VEHICLE
 
 @pytest.fixture(scope="module")
 def sweep():
-    return ft.standard_sweep_data(V, [100.0, 250.0], n_realisations=2, duration_s=30.0)
+    return ft.standard_sweep_data(V, [100.0, 250.0], n_realisations=2, duration_s=30.0, sections=[1.0, 3.0])
 
 
 def test_ranking_orders_points_by_decreasing_value():
@@ -35,13 +35,44 @@ def test_standard_summary_ratio_factorises_into_scatter_band_and_gaussian_factor
     assert 0 <= s["n_classes_differ"] <= s["n_cases"] == 6
 
 
+def test_the_sectioned_track_raises_the_standard_index_above_the_stationary_one_on_the_same_realisations(sweep):
+    s = ft.standard_summary(sweep, V)
+    assert s["sec_p95_over_sigma_mean"] > s["p95_over_sigma_mean"]
+    assert s["sec_ratio_mean"] > s["ratio_mean"]
+    assert sweep.sectioned.sections is not None and sweep.standard.sections is None
+    np.testing.assert_allclose(sweep.sectioned.sigma, sweep.standard.sigma)  # the same overall rms
+    # the spread is the library's prediction, point by point
+    np.testing.assert_array_equal(sweep.spread(sectioned=True), np.moveaxis(sweep.sectioned.spread, -1, 0))
+
+
+def test_a_sweep_without_sections_refuses_the_sectioned_values():
+    sw = ft.standard_sweep_data(V, [100.0], duration_s=5.0)
+    with pytest.raises(ValueError, match="sections"):
+        sw.n_mv(sectioned=True)
+
+
+def test_the_standard_table_shows_each_index_with_its_spread_and_class(sweep):
+    t = ft.standard_table(sweep, 250.0)
+    i = 1
+    assert t["point"] == list(rr.POINTS)
+    for k in range(len(rr.POINTS)):
+        mean = sweep.n_mv()[k, i].mean()
+        assert t["N_MV, stationary"][k] == f"{mean:.2f} ± {sweep.spread()[k, i]:.2f}"
+        assert t["N_MVZ, eqs. (26)-(27)"][k] == f"{sweep.n_mvz()[k, i]:.2f}"
+        assert t["class: N_MVZ / stationary / sectioned"][k].split(" / ")[1] == rr.comfort_category(mean)
+
+
 def test_sensitivity_base_case_is_the_comfort_index_and_reversal_swaps_b1_b2():
     s = ft.sensitivity_250_data(V)
     ci = rr.comfort_index(V, 250.0)
     assert (s.C[0], s.B1[0], s.B2[0]) == pytest.approx((ci.C, ci.B1, ci.B2), rel=1e-12)
     i = s.case.index("running backwards")
     assert (s.B1[i], s.B2[i], s.C[i]) == pytest.approx((ci.B2, ci.B1, ci.C), rel=1e-9)
-    assert set(s.columns()) >= {"case", "C", "B1", "B2", "ranking"}
+    cols = s.columns()
+    assert list(cols)[:5] == ["case", "N_MVZ at C", "at B1", "at B2", "ranking"]
+    assert cols["at B2"][0] == f"{ci.B2:.3f}" and cols["ranking"][0] == ft.ranking(
+        {p: getattr(ci, p) for p in rr.POINTS}
+    )
 
 
 @pytest.fixture(scope="module")
@@ -96,7 +127,10 @@ def test_the_verdicts_are_holm_adjusted_placebo_p_values(claims):
     assert claims.survives == [p <= ft.ALPHA for p in claims.p_holm]
     assert [t.p_value for t in claims.tests] == claims.p_placebo
     cols = claims.columns()
-    assert len(cols["verdict"]) == 5 and cols["p, uniform null (anti-conservative)"]
+    assert len(cols["verdict"]) == 5 and cols["p, uniform"]
+    assert cols["verdict"] == ["holds" if ok else "not shown" for ok in claims.survives]
+    assert cols["matched"] == [f"{k} of {m}" for k, m in zip(claims.k, claims.m, strict=True)]
+    assert claims.speed_range_kmh == [(20.0, 250.0)] * 5
 
 
 def test_the_uniform_null_column_is_the_binomial_tail_of_the_chance_rate(claims):
@@ -148,6 +182,37 @@ def test_each_setting_of_the_grid_is_holm_adjusted_on_its_own(grid):
         np.testing.assert_allclose(grid.p_holm[block], evidence.holm_adjust(grid.p_placebo[block]))
     summary = grid.summary()
     assert summary["settings"] == [6] * 5 and summary["claim"] == list(dict.fromkeys(grid.claim))
+
+
+def test_a_speed_range_of_the_grid_is_the_placebo_test_of_the_minima_inside_it():
+    from railride.analysis import local_minima
+    from railride.figures.results import fig10_data
+
+    s = ft.match_sensitivity_data(
+        V, windows_kmh=None, prominence_factors=[1.0], speed_ranges_kmh=[(50.0, 250.0)], n_draws=300
+    )
+    d10 = fig10_data(V)
+    x = local_minima(d10.speed_kmh, d10.curve("C", "bending"), min_prominence=0.3).x
+    x = x[x >= 50.0]
+    t = evidence.placebo_test(V, [8.0], x, 2.0, (50.0, 250.0), n_draws=300)
+    assert (s.m[3], s.k[3], s.p_placebo[3], s.speed_range_kmh[3]) == (t.m, t.k, t.p_value, (50.0, 250.0))
+    table = s.table("speeds")
+    assert list(table) == ["claim", "50–250 km/h"] and table["claim"][3] == "PSD at C, bending (Fig. 10c)"
+    with pytest.raises(ValueError, match="within"):
+        ft.match_sensitivity_data(V, speed_ranges_kmh=[(10.0, 250.0)], n_draws=100)
+    with pytest.raises(TypeError, match="pair"):
+        ft.match_sensitivity_data(V, speed_ranges_kmh=[50.0], n_draws=100)
+
+
+def test_the_window_table_has_one_column_per_window_and_marks_the_claims_that_hold(grid):
+    with pytest.raises(ValueError, match="prominence"):
+        grid.table("window")  # two prominence thresholds per claim: not one table
+    s = ft.match_sensitivity_data(V, windows_kmh=[1.0, 3.0], prominence_factors=[1.0], n_draws=300)
+    t = s.table("window")
+    assert list(t) == ["claim", "1 km/h", "3 km/h"]
+    for i, (w, ok) in enumerate(zip(s.window_kmh, s.survives, strict=True)):
+        cell = t[f"{w:.0f} km/h"][i % 5]
+        assert cell.startswith(f"{s.k[i]}/{s.m[i]}, ") and cell.endswith("✓") == ok
 
 
 def test_a_placebo_setting_of_the_grid_is_the_placebo_test_with_that_setting():
@@ -208,6 +273,39 @@ def test_index_comparison_counts_minima_and_rank_correlation():
     s = ft.index_comparison_summary(ic)
     assert all(-1 <= s[f"spearman_{p}"] <= 1 for p in rr.POINTS)
     assert 0 <= s["share_same_point_order"] <= s["share_same_top_point"] <= 1
+
+
+def test_the_placebo_figure_has_one_panel_per_claim_titled_with_its_count(claims):
+    fig = ft.plot_placebo_distributions(claims)
+    assert len(fig.axes) == len(claims.claim)
+    for ax, label, k, m in zip(fig.axes, claims.label, claims.k, claims.m, strict=True):
+        assert ax.get_title().startswith(f"{label}: {k} of {m}, p = ")
+    matplotlib.pyplot.close(fig)
+
+
+def test_the_maps_and_the_placebo_plot_use_the_shared_equation_style():
+    from railride.figures.filtering import EQUATION_STYLE
+
+    fig = ft.plot_psd_map(maps.psd_map(V, np.arange(20.0, 250.1, 5.0), [1.0, 2.0, 8.0]), maps.filtering_lines(V, 5))
+    for line in fig.axes[0].get_lines():
+        eq = int(line.get_label()[5:7]) if line.get_label().startswith("eq.") else None
+        if eq is not None:
+            assert (line.get_color(), line.get_linestyle()) == (EQUATION_STYLE[eq][0], EQUATION_STYLE[eq][1])
+    assert {t.get_text() for t in fig.legends[0].get_texts()} == {"eq. (30)", "eq. (31)"}
+    matplotlib.pyplot.close(fig)
+
+
+def test_every_figure_of_the_chapter_is_registered_for_the_legibility_test():
+    from railride.figures import BOOK_FIGURES
+
+    assert {
+        "trust-standard",
+        "trust-rms5",
+        "trust-sperling",
+        "trust-placebo",
+        "trust-psd-map",
+        "trust-comfort-map",
+    } <= set(BOOK_FIGURES)
 
 
 def test_plots_return_labelled_figures(sweep):

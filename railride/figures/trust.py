@@ -6,20 +6,24 @@ computes physics beyond calling the library.
 
 from __future__ import annotations
 
+import itertools
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
 from matplotlib.colors import LogNorm
+from matplotlib.ticker import MaxNLocator
 from numpy.typing import ArrayLike, NDArray
 from scipy.stats import norm
 
 import railride as rr
 from railride import _checks, evidence
 from railride.figures.base import PaperFigure
+from railride.figures.filtering import EQUATION_STYLE
 from railride.maps import ComfortBendingMap, FilteringLines, PsdMap
 from railride.plotting import POINT_COLORS, paper_figure, styled
 from railride.sperling import sperling_index
-from railride.standard import StandardComfort, standard_comfort_index
+from railride.standard import StandardComfort, percentile_95, standard_comfort_index
 
 __all__ = [
     "ALPHA",
@@ -34,6 +38,7 @@ __all__ = [
     "plot_comfort_bending_map",
     "ranking",
     "standard_summary",
+    "standard_table",
     "index_comparison_summary",
     "MatchClaims",
     "match_claims_data",
@@ -45,6 +50,9 @@ __all__ = [
     "placebo_distribution_data",
     "PlaceboPlot",
     "plot_placebo_distribution",
+    "plot_placebo_distributions",
+    "ROUGH_STRETCH",
+    "BOOK_FIGURES",
     "Sensitivity250",
     "sensitivity_250_data",
 ]
@@ -52,41 +60,62 @@ __all__ = [
 ALPHA = 0.05
 """Family-wise level of the match claims: a claim survives if its Holm-adjusted placebo p-value is at most this."""
 
-_LINE_STYLE = {28: ("#8e44ad", "-"), 29: ("#d68910", "-"), 30: ("0.15", "--"), 31: ("0.35", ":")}
-
 
 @dataclass(frozen=True)
 class StandardSweep:
-    """The standard method and the paper's Gaussian shortcut over a set of speeds.
+    """The standard method and the paper's Gaussian shortcut over a set of speeds, on a stationary track and,
+    optionally, on a track of sections of different quality.
 
     Attributes
     ----------
     speed_kmh : ndarray, shape (S,)
         Speeds [km/h].
     standard : StandardComfort
-        The standard method (:func:`railride.standard.standard_comfort_index`).
+        The standard method on the stationary Gaussian track (:func:`railride.standard.standard_comfort_index`).
     gaussian : ComfortIndex
         The paper's N_MVZ (eqs. 26–27) at the same speeds.
+    sectioned : StandardComfort or None
+        The standard method on the track of ``standard_sweep_data(..., sections=...)`` (the same realisations,
+        the same overall rms), or None.
 
     Examples
     --------
     >>> import railride as rr
     >>> from railride.figures import trust as ft
-    >>> sw = ft.standard_sweep_data(rr.PAPER_VEHICLE, [100.0, 200.0], n_realisations=2, duration_s=5.0)
-    >>> sw.n_mv().shape, sw.n_mvz().shape
-    ((3, 2, 2), (3, 2))
+    >>> sw = ft.standard_sweep_data(rr.PAPER_VEHICLE, [100.0, 200.0], n_realisations=2, duration_s=10.0,
+    ...                             sections=[1.0, 3.0])
+    >>> sw.n_mv().shape, sw.n_mvz().shape, sw.n_mv(sectioned=True).shape
+    ((3, 2, 2), (3, 2), (3, 2, 2))
     """
 
     speed_kmh: NDArray[np.float64]
     standard: StandardComfort
     gaussian: rr.ComfortIndex
+    sectioned: StandardComfort | None = None
 
-    def n_mv(self) -> NDArray[np.float64]:
+    def _run(self, sectioned: bool) -> StandardComfort:
+        if not sectioned:
+            return self.standard
+        if self.sectioned is None:
+            raise ValueError("this sweep has no sectioned track: pass sections= to standard_sweep_data")
+        return self.sectioned
+
+    def n_mv(self, *, sectioned: bool = False) -> NDArray[np.float64]:
         """Standard-method N_MV at C, B1, B2.
+
+        Parameters
+        ----------
+        sectioned : bool
+            The track of sections instead of the stationary one.
 
         Returns
         -------
         ndarray, shape (3, S, R)
+
+        Raises
+        ------
+        ValueError
+            If ``sectioned`` and the sweep has no sectioned track.
 
         Examples
         --------
@@ -96,7 +125,35 @@ class StandardSweep:
         >>> bool((sw.n_mv() > 0).all())
         True
         """
-        return np.stack([getattr(self.standard, k) for k in rr.POINTS])
+        run = self._run(sectioned)
+        return np.stack([getattr(run, k) for k in rr.POINTS])
+
+    def spread(self, *, sectioned: bool = False) -> NDArray[np.float64]:
+        """The predicted standard deviation of one record's N_MV (:attr:`StandardComfort.spread`) at C, B1, B2.
+
+        Parameters
+        ----------
+        sectioned : bool
+            The track of sections instead of the stationary one.
+
+        Returns
+        -------
+        ndarray, shape (3, S)
+
+        Raises
+        ------
+        ValueError
+            If ``sectioned`` and the sweep has no sectioned track.
+
+        Examples
+        --------
+        >>> import railride as rr
+        >>> from railride.figures import trust as ft
+        >>> sw = ft.standard_sweep_data(rr.PAPER_VEHICLE, [100.0, 200.0], n_realisations=1, duration_s=60.0)
+        >>> bool((sw.spread() < 0.2 * sw.n_mv()[..., 0]).all())
+        True
+        """
+        return np.moveaxis(np.asarray(self._run(sectioned).spread), -1, 0)
 
     def n_mvz(self) -> NDArray[np.float64]:
         """The paper's N_MVZ at C, B1, B2.
@@ -120,12 +177,13 @@ def standard_sweep_data(
     vehicle: rr.Vehicle,
     speed_kmh: ArrayLike,
     *,
-    n_realisations: int = 4,
+    n_realisations: int = 1,
     seed: int = 0,
     duration_s: float = 300.0,
     track: str = "low",
+    sections: ArrayLike | None = None,
 ) -> StandardSweep:
-    """Run the standard method and eqs. (26)–(27) at the same speeds.
+    """Run the standard method and eqs. (26)–(27) at the same speeds; with ``sections``, also on a sectioned track.
 
     Parameters
     ----------
@@ -134,36 +192,57 @@ def standard_sweep_data(
     speed_kmh : array_like, shape (S,)
         Speeds [km/h].
     n_realisations : int
-        Track realisations per speed.
+        Track realisations per speed (the spread of one record is predicted: :attr:`StandardComfort.spread`).
     seed : int
-        Seed of the realisations.
+        Seed of the realisations (the sectioned track uses the same ones).
     duration_s : float
         Length of the zone [s].
     track : {"low", "high"}
         Track quality (eq. 2).
+    sections : array_like, optional
+        Relative amplitudes of equal sections of the zone (:func:`railride.standard.section_envelope`: the same
+        overall rms); None: the stationary track only.
 
     Returns
     -------
     StandardSweep
+
+    Raises
+    ------
+    TypeError, ValueError
+        As :func:`railride.standard.standard_comfort_index`.
 
     Examples
     --------
     >>> import railride as rr
     >>> from railride.figures import trust as ft
     >>> sw = ft.standard_sweep_data(rr.PAPER_VEHICLE, [100.0, 200.0], n_realisations=2, duration_s=5.0)
-    >>> sw.standard.rms_5s.shape
-    (2, 2, 3, 1)
+    >>> sw.standard.rms_5s.shape, sw.sectioned is None
+    ((2, 2, 3, 1), True)
     """
     speeds = _checks.speed_kmh(speed_kmh)
-    std = standard_comfort_index(
-        vehicle, speeds, track, seed=seed, duration_s=duration_s, n_realisations=n_realisations
-    )
-    return StandardSweep(speeds, std, rr.comfort_index(vehicle, speeds, track))
+
+    def run(sec: ArrayLike | None) -> StandardComfort:
+        return standard_comfort_index(
+            vehicle, speeds, track, seed=seed, duration_s=duration_s, n_realisations=n_realisations, sections=sec
+        )
+
+    std = run(None)
+    sec = None if sections is None else run(sections)
+    return StandardSweep(speeds, std, rr.comfort_index(vehicle, speeds, track), sec)
+
+
+def _band(ax, v, mid, half, color, alpha):
+    ax.fill_between(v, mid - half, mid + half, color=color, alpha=alpha, lw=0)
 
 
 @styled
 def plot_standard_vs_gaussian(data: StandardSweep, *, ax=None):
-    """(a) N_MV by the standard method (band: realisations) and the paper's N_MVZ; (b) their ratio.
+    """(a) N_MV by the standard method and the paper's N_MVZ; (b) their ratio, stationary and sectioned track.
+
+    Solid: the mean over the realisations, band: ± 2 predicted standard deviations of that mean
+    (:attr:`StandardComfort.spread` / sqrt(R)); dashed (a): the paper's N_MVZ; dash-dotted (b): the sectioned
+    track, if the sweep has one. Dotted (a): the class boundaries of Table 2.
 
     Parameters
     ----------
@@ -181,37 +260,48 @@ def plot_standard_vs_gaussian(data: StandardSweep, *, ax=None):
     >>> import railride as rr
     >>> from railride.figures import trust as ft
     >>> sw = ft.standard_sweep_data(rr.PAPER_VEHICLE, [100.0, 200.0], n_realisations=2, duration_s=5.0)
-    >>> len(ft.plot_standard_vs_gaussian(sw).axes)
-    2
+    >>> fig = ft.plot_standard_vs_gaussian(sw)
+    >>> len(fig.axes), len(fig.legends)   # one legend, below the panels
+    (2, 1)
     """
-    fig, ax = paper_figure("trust-standard", 2, 1, height_in=6.0, ax=ax, sharex=True)
-    n_mv, n_mvz = data.n_mv(), data.n_mvz()
-    v = data.speed_kmh
+    fig, ax = paper_figure("trust-standard", 2, 1, height_in=6.4, ax=ax, sharex=True)
+    n_mvz, v = data.n_mvz(), data.speed_kmh
+    r = data.n_mv().shape[-1]
+    runs = [False] if data.sectioned is None else [False, True]
     for k, point in enumerate(rr.POINTS):
         c = POINT_COLORS[point]
-        ax[0].plot(v, n_mvz[k], color=c, lw=1.2, ls="--", label=f"{point}: paper's $N_{{MVZ}}$ (eqs. 26-27)")
-        ax[0].fill_between(v, n_mv[k].min(axis=-1), n_mv[k].max(axis=-1), color=c, alpha=0.25, lw=0)
-        ax[0].plot(v, n_mv[k].mean(axis=-1), color=c, lw=1.6, label=f"{point}: standard $N_{{MV}}$")
-        ratio = n_mv[k] / n_mvz[k][:, None]
-        ax[1].fill_between(v, ratio.min(axis=-1), ratio.max(axis=-1), color=c, alpha=0.2, lw=0)
-        ax[1].plot(v, ratio.mean(axis=-1), color=c, lw=1.5, label=point)
+        ax[0].plot(v, n_mvz[k], color=c, lw=1.2, ls="--")
+        for sectioned in runs:
+            n_mv = data.n_mv(sectioned=sectioned)[k].mean(axis=-1)
+            half = 2 * data.spread(sectioned=sectioned)[k] / np.sqrt(r)
+            ls = "-." if sectioned else "-"
+            if not sectioned:
+                _band(ax[0], v, n_mv, half, c, 0.25)
+                ax[0].plot(v, n_mv, color=c, lw=1.6, label=point)
+            _band(ax[1], v, n_mv / n_mvz[k], half / n_mvz[k], c, 0.2)
+            ax[1].plot(v, n_mv / n_mvz[k], color=c, lw=1.5, ls=ls)
     for bound, _ in rr.COMFORT_SCALE[:2]:
         ax[0].axhline(bound, color="0.5", lw=0.8, ls=":")
     ax[0].set_ylabel("comfort index (–)")
-    ax[0].set_title("(a) standard method and Gaussian shortcut")
-    ax[0].legend(loc="upper left", fontsize=9, ncol=2)
+    ax[0].set_title("(a) standard $N_{MV}$ (solid), paper's $N_{MVZ}$ (dashed)")
     ax[1].axhline(1.0, color="0.5", lw=0.8)
-    ax[1].set_ylabel("$N_{MV}$ (standard) / $N_{MVZ}$ (paper)")
-    ax[1].set_title("(b) ratio")
-    ax[1].legend(loc="upper right", ncol=3)
+    ax[1].set_ylabel("$N_{MV}$ / $N_{MVZ}$ (–)")
+    ax[1].set_title("(b) ratio: stationary (solid)" + (", sectioned track (dash-dot)" if len(runs) > 1 else ""))
     ax[1].set_xlabel("speed (km/h)")
     ax[1].set_xlim(v.min(), v.max())
+    fig.legend(
+        handles=[line for line in ax[0].get_lines() if line.get_label() in rr.POINTS],
+        loc="outside lower center",
+        ncol=3,
+    )
     return fig
 
 
 @styled
 def plot_rms_distribution(data: StandardSweep, speed_kmh: float, point: str = "C", *, ax=None):
     """Histogram of the 5-s rms values over sigma at one speed (all realisations), with the two 95 % levels.
+
+    With a sectioned track in the sweep, its 5-s values are drawn too (outlined), with their 95th percentile.
 
     Parameters
     ----------
@@ -236,19 +326,28 @@ def plot_rms_distribution(data: StandardSweep, speed_kmh: float, point: str = "C
     >>> ft.plot_rms_distribution(sw, 200.0, "B2").axes[0].get_title()
     'point B2, 200 km/h'
     """
+    from railride.formatting import fixed
+
     i = int(np.argmin(np.abs(data.speed_kmh - speed_kmh)))
     k = rr.POINTS.index(point)
-    x = data.standard.rms_5s[i, :, k, :].ravel() / data.standard.sigma[i, k]
-    fig, ax = paper_figure("trust-rms5", height_in=3.1, ax=ax)
-    ax.hist(x, bins=30, color=POINT_COLORS[point], alpha=0.6, label="5-s rms / σ (all realisations)")
-    ax.axvline(1.0, color="0.3", lw=1.0, label="σ (spectral)")
-    p95 = np.percentile(data.standard.rms_5s[i, :, k, :], 95, axis=-1) / data.standard.sigma[i, k]
-    ax.axvline(float(p95.mean()), color="k", lw=1.5, ls="--", label="P95 of the 60 values (mean over realisations)")
-    ax.axvline(norm.ppf(0.95), color="#c0392b", lw=1.5, label=f"Φ⁻¹(0.95) = {norm.ppf(0.95):.3f} (eqs. 26-27)")
+    fig, ax = paper_figure("trust-rms5", height_in=4.2, ax=ax)
+    runs = [(data.standard, False)] + ([] if data.sectioned is None else [(data.sectioned, True)])
+    top = max(float(run.rms_5s[i, :, k, :].max() / run.sigma[i, k]) for run, _ in runs)
+    bins = np.linspace(0.0, 1.05 * top, 40)
+    for run, sectioned in runs:
+        x = run.rms_5s[i, :, k, :].ravel() / run.sigma[i, k]
+        p95 = float(np.mean(percentile_95(run.rms_5s[i, :, k, :]))) / float(run.sigma[i, k])
+        if sectioned:
+            ax.hist(x, bins=bins, histtype="step", color="k", lw=1.2, label="5-s rms / σ, sectioned track")
+            ax.axvline(p95, color="k", lw=1.5, ls="-.", label=f"its P95: {fixed(p95, 2)} σ")
+        else:
+            ax.hist(x, bins=bins, color=POINT_COLORS[point], alpha=0.6, label="5-s rms / σ, stationary track")
+            ax.axvline(p95, color="k", lw=1.5, ls="--", label=f"its P95: {fixed(p95, 2)} σ")
+    ax.axvline(norm.ppf(0.95), color="#c0392b", lw=1.5, label=f"Φ⁻¹(0.95) = {fixed(norm.ppf(0.95), 3)} (eqs. 26-27)")
     ax.set_xlabel("5-s rms of the weighted acceleration / σ (–)")
     ax.set_ylabel("count")
-    ax.set_title(f"point {point}, {float(data.speed_kmh[i]):.0f} km/h")
-    ax.legend(loc="center right", fontsize=9)
+    ax.set_title(f"point {point}, {fixed(float(data.speed_kmh[i]), 0)} km/h")
+    fig.legend(loc="outside lower center", ncol=2)
     return fig
 
 
@@ -331,7 +430,7 @@ def plot_index_comparison(data: IndexComparison, *, ax=None):
     >>> len(ft.plot_index_comparison(ft.index_comparison_data(rr.PAPER_VEHICLE, [100.0, 200.0])).axes)
     2
     """
-    fig, ax = paper_figure("trust-sperling", 2, 1, height_in=5.6, ax=ax, sharex=True)
+    fig, ax = paper_figure("trust-sperling", 2, 1, height_in=5.8, ax=ax, sharex=True)
     for k, point in enumerate(rr.POINTS):
         ax[0].plot(data.speed_kmh, data.w_z[k], color=POINT_COLORS[point], label=point)
         ax[1].plot(data.speed_kmh, data.n_mvz[k], color=POINT_COLORS[point], label=point)
@@ -339,8 +438,7 @@ def plot_index_comparison(data: IndexComparison, *, ax=None):
     ax[0].set_title("(a) Sperling's index")
     ax[1].set_ylabel("$N_{MVZ}$ (–)")
     ax[1].set_title("(b) the paper's comfort index")
-    for a in ax:
-        a.legend(loc="upper left")
+    fig.legend(handles=ax[0].get_lines(), loc="outside lower center", ncol=3)
     ax[1].set_xlabel("speed (km/h)")
     ax[1].set_xlim(data.speed_kmh.min(), data.speed_kmh.max())
     return fig
@@ -352,14 +450,16 @@ def _overlay_lines(ax, lines: tuple[FilteringLines, ...], equations, f_range, v_
     for fam in lines:
         if fam.equation not in equations:
             continue
-        color, ls = _LINE_STYLE[fam.equation]
+        color, ls = EQUATION_STYLE[fam.equation]
         speeds = fam.speed_kmh(f)
-        for j, row in enumerate(speeds):
+        label = f"eq. ({fam.equation})"
+        for row in speeds:
             keep = (row >= v_range[0]) & (row <= v_range[1])
             if keep.sum() < 2:
                 continue
             x, y = (row[keep], f[keep]) if transpose else (f[keep], row[keep])
-            ax.plot(x, y, color=color, ls=ls, lw=0.7, label=f"eq. ({fam.equation})" if j == 0 else None)
+            ax.plot(x, y, color=color, ls=ls, lw=0.8, label=label)
+            label = None  # one legend entry per family
 
 
 @styled
@@ -418,7 +518,7 @@ def plot_psd_map(data: PsdMap, lines: tuple[FilteringLines, ...], *, equations=(
     ax[-1].set_xlabel("speed (km/h)")
     handles, labels = ax[0].get_legend_handles_labels()
     if handles:
-        ax[0].legend(handles, labels, loc="lower right", fontsize=9, framealpha=0.8, frameon=True)
+        fig.legend(handles, labels, loc="outside lower center", ncol=len(labels))
     fig.colorbar(mesh, ax=ax, label="acceleration PSD ((m/s²)²/(rad/s))", shrink=0.6)
     return fig
 
@@ -475,22 +575,31 @@ def plot_comfort_bending_map(
         step = float(np.mean(np.diff(data.speed_kmh)))
         size = max(3, int(round(trend_kmh / step)) | 1)
         values = data.n_mv / uniform_filter1d(data.n_mv, size, axis=-1, mode="nearest")
-        label = f"$N_{{MVZ}}$ / its {trend_kmh:g}-km/h running mean (–)"
+        label = f"$N_{{MVZ}}$ / {trend_kmh:g}-km/h running mean (–)"
+    lo, hi = float(values.min()), float(values.max())
+    mesh = None
     for k, point in enumerate(rr.POINTS):
         mesh = ax[k].pcolormesh(
-            data.speed_kmh, data.bending_hz, values[k], cmap="magma", shading="nearest", rasterized=True
+            data.speed_kmh,
+            data.bending_hz,
+            values[k],
+            cmap="magma",
+            vmin=lo,
+            vmax=hi,
+            shading="nearest",
+            rasterized=True,
         )
         _overlay_lines(ax[k], lines, equations, f_range, v_range, transpose=True)
         ax[k].set_xlim(*v_range)
         ax[k].set_ylim(*f_range)
         ax[k].set_title(f"({'abc'[k]}) point {point}")
-        ax[k].set_ylabel("bending frequency (Hz)")
+        ax[k].set_ylabel("bending freq. (Hz)")
         ax[k].grid(False)
-        fig.colorbar(mesh, ax=ax[k], label=label)
+    fig.colorbar(mesh, ax=ax, label=label, shrink=0.6)
     ax[-1].set_xlabel("speed (km/h)")
     handles, labels = ax[0].get_legend_handles_labels()
     if handles:
-        ax[0].legend(handles, labels, loc="upper right", fontsize=9, framealpha=0.8, frameon=True)
+        fig.legend(handles, labels, loc="outside lower center", ncol=len(labels))
     return fig
 
 
@@ -521,7 +630,10 @@ def standard_summary(data: StandardSweep, vehicle: rr.Vehicle, track: str = "low
     ``N_MV / N_MVZ = (a_P95 / sigma) · (sigma / sigma_paper) / Phi⁻¹(0.95)``: the
     scatter of the 5-s rms values, the band (whole signal against 0.5–10/20 Hz) and
     the Gaussian factor. ``rms_over_sigma_*`` is the like-for-like check; the
-    ``pred_*`` values come from :func:`railride.standard.window_statistics`.
+    ``pred_*`` values come from :func:`railride.standard.window_statistics`;
+    ``spread_rel_*`` is the predicted standard deviation of one record's N_MV
+    (:attr:`StandardComfort.spread`) relative to N_MV. With a sectioned track,
+    the ``sec_*`` values are the same for it.
 
     Parameters
     ----------
@@ -543,46 +655,90 @@ def standard_summary(data: StandardSweep, vehicle: rr.Vehicle, track: str = "low
     >>> from railride.figures import trust as ft
     >>> sw = ft.standard_sweep_data(rr.PAPER_VEHICLE, [100.0, 200.0], n_realisations=2, duration_s=5.0)
     >>> s = ft.standard_summary(sw, rr.PAPER_VEHICLE)
-    >>> bool(s["ratio_max"] < 1)
-    True
+    >>> bool(s["ratio_max"] < 1), "sec_ratio_max" in s
+    (True, False)
     """
     from railride.standard import window_statistics
 
-    n_mv, n_mvz = data.n_mv(), data.n_mvz()  # (3, S, R), (3, S)
+    n_mvz = data.n_mvz()  # (3, S)
     std = data.standard
     sigma = np.moveaxis(std.sigma, -1, 0)  # (3, S)
-    rms = np.moveaxis(std.rms, -1, 0)  # (3, S, R)
-    p95 = n_mv / 6.0
     sigma_paper = n_mvz / (6.0 * norm.ppf(0.95))
-    ratio = n_mv / n_mvz[..., None]
     stats = window_statistics(vehicle, data.speed_kmh, track, band_hz=std.band_hz)
-    like = rms / sigma[..., None]
-    classes_differ = sum(
-        rr.comfort_category(float(a)) != rr.comfort_category(float(b))
-        for a, b in zip(n_mv.mean(axis=-1).ravel(), n_mvz.ravel(), strict=True)
-    )
-    out = {
-        "ratio_mean": float(ratio.mean()),
-        "ratio_min": float(ratio.min()),
-        "ratio_max": float(ratio.max()),
-        "p95_over_sigma_mean": float((p95 / sigma[..., None]).mean()),
-        "pred_p95_over_sigma_mean": float(stats.p95_over_sigma.mean()),
-        "band_factor_mean": float((sigma / sigma_paper).mean()),
-        "gauss_factor": float(norm.ppf(0.95)),
-        "rms_over_sigma_mean": float(like.mean()),
-        "rms_over_sigma_spread": float(like.std(axis=-1, ddof=1).mean()),
-        "rms_over_sigma_maxdev": float(np.abs(like - 1).max()),
-        "n_mv_spread_rel": float((n_mv.std(axis=-1, ddof=1) / n_mv.mean(axis=-1)).mean()),
-        "cv_ms_pred_mean": float(stats.cv_mean_square.mean()),
-        "n_cases": int(n_mvz.size),
-        "n_classes_differ": int(classes_differ),
-        "n_realisations": int(n_mv.shape[-1]),
-        "n_speeds": int(data.speed_kmh.size),
-        "duration_s": float(std.duration_s),
-        "weighting_error_pct": 100 * float(std.weighting_error),
-    }
-    for k, point in enumerate(rr.POINTS):
-        out[f"ratio_mean_{point}"] = float(ratio[k].mean())
+    like = np.moveaxis(std.rms, -1, 0) / sigma[..., None]  # (3, S, R)
+
+    def classes_differ(n_mv: NDArray[np.float64]) -> int:
+        return sum(
+            rr.comfort_category(float(a)) != rr.comfort_category(float(b))
+            for a, b in zip(n_mv.mean(axis=-1).ravel(), n_mvz.ravel(), strict=True)
+        )
+
+    out: dict[str, float] = {"gauss_factor": float(norm.ppf(0.95)), "n_cases": int(n_mvz.size)}
+    out["band_factor_mean"] = float((sigma / sigma_paper).mean())
+    out["pred_p95_over_sigma_mean"] = float(stats.p95_over_sigma.mean())
+    out["cv_ms_pred_mean"] = float(stats.cv_mean_square.mean())
+    out["rms_over_sigma_mean"] = float(like.mean())
+    out["rms_over_sigma_maxdev"] = float(np.abs(like - 1).max())
+    out["n_realisations"] = int(std.C.shape[-1])
+    out["n_speeds"] = int(data.speed_kmh.size)
+    out["duration_s"] = float(std.duration_s)
+    out["weighting_error_pct"] = 100 * float(std.weighting_error)
+    for prefix, sectioned in [("", False)] + ([("sec_", True)] if data.sectioned is not None else []):
+        n_mv = data.n_mv(sectioned=sectioned)  # (3, S, R)
+        ratio = n_mv / n_mvz[..., None]
+        rel = data.spread(sectioned=sectioned) / n_mv.mean(axis=-1)
+        out[prefix + "ratio_mean"] = float(ratio.mean())
+        out[prefix + "ratio_min"] = float(ratio.min())
+        out[prefix + "ratio_max"] = float(ratio.max())
+        for k, point in enumerate(rr.POINTS):
+            out[f"{prefix}ratio_mean_{point}"] = float(ratio[k].mean())
+        out[prefix + "p95_over_sigma_mean"] = float(np.moveaxis(data._run(sectioned).p95_over_sigma, -1, 0).mean())
+        out[prefix + "spread_rel_min"] = float(rel.min())
+        out[prefix + "spread_rel_max"] = float(rel.max())
+        out[prefix + "n_above"] = int(np.sum(n_mv.mean(axis=-1) > n_mvz))
+        out[prefix + "n_classes_differ"] = int(classes_differ(n_mv))
+    return out
+
+
+def standard_table(data: StandardSweep, speed_kmh: float) -> dict[str, list[str]]:
+    """N_MVZ and the standard method's N_MV (± its predicted spread) at one speed of a sweep, with the classes.
+
+    Parameters
+    ----------
+    data : StandardSweep
+        From :func:`standard_sweep_data`.
+    speed_kmh : float
+        The speed (the nearest of the sweep) [km/h].
+
+    Returns
+    -------
+    dict of str to list of str
+        One row per point: ``point``, the paper's N_MVZ, N_MV on the stationary track and (if the sweep has one)
+        on the sectioned track, each ``mean ± spread`` of one record, and the class of Table 2 of each.
+
+    Examples
+    --------
+    >>> import railride as rr
+    >>> from railride.figures import trust as ft
+    >>> sw = ft.standard_sweep_data(rr.PAPER_VEHICLE, [250.0], duration_s=60.0)
+    >>> t = ft.standard_table(sw, 250.0)
+    >>> list(t)
+    ['point', 'N_MVZ, eqs. (26)-(27)', 'N_MV, stationary', 'class: N_MVZ / stationary']
+    """
+    from railride.formatting import fixed
+
+    i = int(np.argmin(np.abs(data.speed_kmh - speed_kmh)))
+    n_mvz = data.n_mvz()[:, i]
+    out: dict[str, list[str]] = {"point": list(rr.POINTS), "N_MVZ, eqs. (26)-(27)": [fixed(x, 2) for x in n_mvz]}
+    classes = [[rr.comfort_category(float(x))] for x in n_mvz]
+    runs = [("stationary", False)] + ([("sectioned", True)] if data.sectioned is not None else [])
+    for name, sectioned in runs:
+        mean = data.n_mv(sectioned=sectioned)[:, i].mean(axis=-1)
+        sd = data.spread(sectioned=sectioned)[:, i]
+        out[f"N_MV, {name}"] = [f"{fixed(m, 2)} ± {fixed(d, 2)}" for m, d in zip(mean, sd, strict=True)]
+        for c, m in zip(classes, mean, strict=True):
+            c.append(rr.comfort_category(float(m)))
+    out["class: " + " / ".join(["N_MVZ"] + [name for name, _ in runs])] = [" / ".join(c) for c in classes]
     return out
 
 
@@ -635,6 +791,7 @@ class _Claim:
     """One match claim: the curves whose minima are pooled, and the frequencies of its predictions."""
 
     name: str
+    label: str  # short, for a table row or a panel title
     speed_kmh: NDArray[np.float64]
     curves: tuple[NDArray[np.float64], ...]
     log: bool  # prominence in decades (PSD) or in units of the curve (N_MVZ)
@@ -664,6 +821,7 @@ def _match_claims(vehicle: rr.Vehicle, track: str) -> tuple[_Claim, ...]:
     claims = [
         _Claim(
             f"Fig. 10: PSD at {point}, {mode} frequency ({d10.resonances_hz[mode]:.3g} Hz)",
+            f"PSD at {point}, {mode} (Fig. 10{'abbc'[i]})",
             d10.speed_kmh,
             (d10.curve(point, mode),),
             True,
@@ -671,12 +829,13 @@ def _match_claims(vehicle: rr.Vehicle, track: str) -> tuple[_Claim, ...]:
             _FIG10_WINDOW_KMH,
             _FIG10_PROMINENCE,
         )
-        for point, mode in _FIG10_CLAIMS
+        for i, (point, mode) in enumerate(_FIG10_CLAIMS)
     ]
     d12 = fig12_data(vehicle, track=track)
     claims.append(
         _Claim(
             "Fig. 12: N_MVZ at C, B1, B2 (pooled, coincident minima once)",
+            "N_MVZ, C+B1+B2 pooled (Fig. 12)",
             d12.speed_kmh,
             tuple(d12.n_mv),
             False,
@@ -718,6 +877,10 @@ class MatchClaims:
     ----------
     claim : list of str
         What is claimed (figure, point, frequency).
+    label : list of str
+        The same, short (a table row, a panel title).
+    speed_range_kmh : list of (float, float)
+        The speeds the minima were sought in and the placebo test counts over [km/h].
     window_kmh : list of float
         Window of a match [km/h].
     prominence : list of float
@@ -744,12 +907,15 @@ class MatchClaims:
     Examples
     --------
     >>> from railride.figures.trust import MatchClaims
-    >>> c = MatchClaims(["x"], [3.0], [0.3], [2], [1], [0.5], [0.75], [1.0], [0.6], [0.6], (), 0.05, 3.0)
+    >>> c = MatchClaims(["x"], ["x"], [(20.0, 250.0)], [3.0], [0.3], [2], [1], [0.5], [0.75], [1.0], [0.6], [0.6],
+    ...                 (), 0.05, 3.0)
     >>> c.survives, c.columns()["verdict"]
-    ([False], ['not shown (Holm p > 0.05)'])
+    ([False], ['not shown'])
     """
 
     claim: list[str]
+    label: list[str]
+    speed_range_kmh: list[tuple[float, float]]
     window_kmh: list[float]
     prominence: list[float]
     m: list[int]
@@ -774,45 +940,42 @@ class MatchClaims:
         Examples
         --------
         >>> from railride.figures.trust import MatchClaims
-        >>> c = MatchClaims(["x", "y"], [3.0] * 2, [0.3] * 2, [5, 5], [5, 2], [0.3] * 2, [1e-3, 0.5], [2.0] * 2,
-        ...                 [1e-4, 0.3], [2e-4, 0.3], (), 0.05, 3.0)
+        >>> c = MatchClaims(["x", "y"], ["x", "y"], [(20.0, 250.0)] * 2, [3.0] * 2, [0.3] * 2, [5, 5], [5, 2],
+        ...                 [0.3] * 2, [1e-3, 0.5], [2.0] * 2, [1e-4, 0.3], [2e-4, 0.3], (), 0.05, 3.0)
         >>> c.survives
         [True, False]
         """
         return [p <= self.alpha for p in self.p_holm]
 
     def columns(self) -> dict[str, list]:
-        """Table columns, numbers as text at the precision they mean.
+        """Table columns, numbers as text at the precision they mean, short headers (a 752 px column).
 
         Returns
         -------
         dict of str to list
+            ``claim`` (short), ``window (km/h)``, ``matched`` (k of m), ``placebo mean`` (the mean count at
+            wrong scales), ``p, placebo``, ``p, Holm``, ``p, uniform`` (anti-conservative) and ``verdict``.
 
         Examples
         --------
         >>> from railride.figures.trust import MatchClaims
-        >>> c = MatchClaims(["x"], [3.0], [0.3], [5], [5], [0.3], [2.4e-3], [2.0], [1e-4], [1e-4], (), 0.05, 3.0)
+        >>> c = MatchClaims(["x"], ["x"], [(20.0, 250.0)], [3.0], [0.3], [5], [5], [0.3], [2.4e-3], [2.0], [1e-4],
+        ...                 [1e-4], (), 0.05, 3.0)
         >>> cols = c.columns()
-        >>> cols["p, placebo scales"], cols["p, uniform null (anti-conservative)"], cols["verdict"]
-        (['0.0001'], ['0.0024'], ['survives (Holm p ≤ 0.05)'])
+        >>> cols["matched"], cols["p, placebo"], cols["p, uniform"], cols["verdict"]
+        (['5 of 5'], ['0.0001'], ['0.0024'], ['holds'])
         """
         from railride.formatting import fixed, sig
 
-        n = len(self.claim)
         return {
-            "claim": self.claim,
+            "claim": self.label,
             "window (km/h)": [fixed(w, 0) for w in self.window_kmh],
-            "minima": self.m,
-            "within window": self.k,
-            "expected, placebo scales": [fixed(x, 1) for x in self.expected],
-            "p, placebo scales": [sig(p, 2) for p in self.p_placebo],
-            f"p, Holm ({n} claims)": [sig(p, 2) for p in self.p_holm],
-            "verdict": [
-                f"survives (Holm p ≤ {self.alpha:g})" if ok else f"not shown (Holm p > {self.alpha:g})"
-                for ok in self.survives
-            ],
-            "chance rate": [fixed(r, 2) for r in self.rate],
-            "p, uniform null (anti-conservative)": [sig(p, 2) for p in self.p_uniform],
+            "matched": [f"{k} of {m}" for k, m in zip(self.k, self.m, strict=True)],
+            "placebo mean": [fixed(x, 1) for x in self.expected],
+            "p, placebo": [sig(p, 2) for p in self.p_placebo],
+            "p, Holm": [sig(p, 2) for p in self.p_holm],
+            "p, uniform": [sig(p, 2) for p in self.p_uniform],
+            "verdict": ["holds" if ok else "not shown" for ok in self.survives],
         }
 
 
@@ -821,12 +984,31 @@ def _test_claims(
     claims: tuple[_Claim, ...],
     minima: list[NDArray[np.float64]],
     windows: list[float],
+    ranges: list[tuple[float, float]] | None = None,
     **placebo,
 ) -> list[evidence.PlaceboTest]:
+    if ranges is None:
+        ranges = [(float(c.speed_kmh[0]), float(c.speed_kmh[-1])) for c in claims]
     return [
-        evidence.placebo_test(vehicle, c.f_hz, x, w, (float(c.speed_kmh[0]), float(c.speed_kmh[-1])), **placebo)
-        for c, x, w in zip(claims, minima, windows, strict=True)
+        evidence.placebo_test(vehicle, c.f_hz, x, w, r, **placebo)
+        for c, x, w, r in zip(claims, minima, windows, ranges, strict=True)
     ]
+
+
+def _ranges(ranges: object, own: list[tuple[float, float]]) -> list[tuple[float, float]]:
+    """The speed ranges of :func:`match_sensitivity_data`, each a pair within every claim's own range."""
+    if isinstance(ranges, (str, bytes)) or not isinstance(ranges, (tuple, list)) or not ranges:
+        raise TypeError(f"speed_ranges_kmh must be a non-empty sequence of (lower, upper) pairs, got {ranges!r}")
+    out = []
+    for r in ranges:
+        if not isinstance(r, (tuple, list)) or len(r) != 2:
+            raise TypeError(f"each speed range must be a pair (lower, upper) in km/h, got {r!r}")
+        lo, hi = (_checks.speed_kmh(v) for v in r)
+        lo, hi = float(lo), float(hi)
+        if not all(a <= lo < hi <= b for a, b in own):
+            raise ValueError(f"speed range ({lo:g}, {hi:g}) km/h must lie within each claim's own, {own[0]} km/h")
+        out.append((lo, hi))
+    return out
 
 
 def match_claims_data(
@@ -905,6 +1087,8 @@ def match_claims_data(
     p = [t.p_value for t in tests]
     return MatchClaims(
         claim=[c.name for c in claims],
+        label=[c.label for c in claims],
+        speed_range_kmh=[(float(c.speed_kmh[0]), float(c.speed_kmh[-1])) for c in claims],
         window_kmh=windows,
         prominence=[c.prominence for c in claims],
         m=[t.m for t in tests],
@@ -944,6 +1128,8 @@ class MatchSensitivity:
         Window of a match [km/h].
     prominence_factor : list of float
         The prominence threshold as a multiple of the claim's own (:class:`MatchClaims` ``prominence``).
+    speed_range_kmh : list of (float, float)
+        The speeds the minima are counted in [km/h].
     scale_range : list of (float, float)
         Range of the placebo scales.
     exclusion : list of float
@@ -956,12 +1142,14 @@ class MatchSensitivity:
         Family-wise level.
     n_draws, seed : int
         Placebo scales per test and their seed.
+    label : dict of str to str, optional
+        Claim -> its short label (:class:`MatchClaims` ``label``), for :meth:`table`.
 
     Examples
     --------
     >>> from railride.figures.trust import MatchSensitivity
-    >>> s = MatchSensitivity(["x", "x"], [1.0, 2.0], [1.0, 1.0], [(0.7, 1.4)] * 2, [0.03] * 2, [4, 4], [4, 3],
-    ...                      [0.001, 0.2], [0.005, 0.6], 0.05, 2000, 0)
+    >>> s = MatchSensitivity(["x", "x"], [1.0, 2.0], [1.0, 1.0], [(20.0, 250.0)] * 2, [(0.7, 1.4)] * 2, [0.03] * 2,
+    ...                      [4, 4], [4, 3], [0.001, 0.2], [0.005, 0.6], 0.05, 2000, 0)
     >>> s.summary()["survives in"]
     ['1 of 2']
     """
@@ -969,6 +1157,7 @@ class MatchSensitivity:
     claim: list[str]
     window_kmh: list[float]
     prominence_factor: list[float]
+    speed_range_kmh: list[tuple[float, float]]
     scale_range: list[tuple[float, float]]
     exclusion: list[float]
     m: list[int]
@@ -978,6 +1167,7 @@ class MatchSensitivity:
     alpha: float
     n_draws: int
     seed: int
+    label: dict[str, str] | None = None
 
     @property
     def survives(self) -> list[bool]:
@@ -990,7 +1180,8 @@ class MatchSensitivity:
         Examples
         --------
         >>> from railride.figures.trust import MatchSensitivity
-        >>> s = MatchSensitivity(["x"], [1.0], [1.0], [(0.7, 1.4)], [0.03], [4], [4], [0.001], [0.005], 0.05, 2000, 0)
+        >>> s = MatchSensitivity(["x"], [1.0], [1.0], [(20.0, 250.0)], [(0.7, 1.4)], [0.03], [4], [4], [0.001],
+        ...                      [0.005], 0.05, 2000, 0)
         >>> s.survives
         [True]
         """
@@ -1006,8 +1197,8 @@ class MatchSensitivity:
         Examples
         --------
         >>> from railride.figures.trust import MatchSensitivity
-        >>> s = MatchSensitivity(["x"], [1.0], [1 / 3], [(2**-0.5, 2**0.5)], [0.03], [4], [4], [0.001], [0.005],
-        ...                      0.05, 2000, 0)
+        >>> s = MatchSensitivity(["x"], [1.0], [1 / 3], [(20.0, 250.0)], [(2**-0.5, 2**0.5)], [0.03], [4], [4],
+        ...                      [0.001], [0.005], 0.05, 2000, 0)
         >>> s.columns()["placebo scales"], s.columns()["prominence (× the claim's)"]
         (['0.71–1.41 without |ln s| ≤ 0.03'], ['0.33'])
         """
@@ -1017,6 +1208,7 @@ class MatchSensitivity:
             "claim": self.claim,
             "window (km/h)": [fixed(w, 1) for w in self.window_kmh],
             "prominence (× the claim's)": [sig(f, 2) for f in self.prominence_factor],
+            "speeds (km/h)": [f"{fixed(a, 0)}–{fixed(b, 0)}" for a, b in self.speed_range_kmh],
             "placebo scales": [
                 f"{sig(a, 2)}–{sig(b, 3)} without |ln s| ≤ {sig(x, 2)}"
                 for (a, b), x in zip(self.scale_range, self.exclusion, strict=True)
@@ -1027,6 +1219,67 @@ class MatchSensitivity:
             "p, Holm": [sig(p, 2) for p in self.p_holm],
             "survives": ["yes" if ok else "no" for ok in self.survives],
         }
+
+    def table(self, by: str) -> dict[str, list]:
+        """The verdicts as a compact table: one row per claim, one column per value of the setting ``by``.
+
+        Each cell is ``k/m, p`` with ``p`` the Holm-adjusted placebo p-value, and "✓" where the claim holds.
+        Each claim must have one value of every other setting (its rows differ in ``by`` only).
+
+        Parameters
+        ----------
+        by : {"window", "speeds"}
+            The setting of the columns: the window of a match, or the speed range.
+
+        Returns
+        -------
+        dict of str to list
+            ``claim`` and one column per value (``"2 km/h"``, ``"30–250 km/h"``).
+
+        Raises
+        ------
+        ValueError
+            For another ``by``, or if another setting varies across the rows.
+
+        Examples
+        --------
+        >>> from railride.figures.trust import MatchSensitivity
+        >>> s = MatchSensitivity(["x", "x"], [1.0, 2.0], [1.0, 1.0], [(20.0, 250.0)] * 2, [(0.7, 1.4)] * 2,
+        ...                      [0.03] * 2, [4, 4], [4, 3], [0.001, 0.2], [0.005, 0.6], 0.05, 2000, 0)
+        >>> s.table("window")
+        {'claim': ['x'], '1 km/h': ['4/4, 0.005 ✓'], '2 km/h': ['3/4, 0.6']}
+        """
+        from railride.formatting import fixed, sig
+
+        keys = {
+            "window": (self.window_kmh, lambda w: f"{fixed(w, 0) if w == round(w) else fixed(w, 1)} km/h"),
+            "speeds": (self.speed_range_kmh, lambda r: f"{fixed(r[0], 0)}–{fixed(r[1], 0)} km/h"),
+        }
+        if by not in keys:
+            raise ValueError(f"by must be one of {sorted(keys)}, got {by!r}")
+        fixed_settings = {
+            "window": self.window_kmh,
+            "prominence": self.prominence_factor,
+            "speeds": self.speed_range_kmh,
+            "placebo scales": self.scale_range,
+            "exclusion": self.exclusion,
+        }
+        names = list(dict.fromkeys(self.claim))
+        for name, values in fixed_settings.items():
+            for c in names if name != by else ():
+                seen = {v for v, c_ in zip(values, self.claim, strict=True) if c_ == c}
+                if len(seen) > 1:
+                    raise ValueError(f"the table by {by!r} needs one value of the {name} per claim, got {sorted(seen)}")
+        values, label = keys[by]
+        out: dict[str, list] = {"claim": [(self.label or {}).get(c, c) for c in names]}
+        for value in dict.fromkeys(values):
+            cells = {}
+            for i, (c, v) in enumerate(zip(self.claim, values, strict=True)):
+                if v == value:
+                    mark = " ✓" if self.survives[i] else ""
+                    cells[c] = f"{self.k[i]}/{self.m[i]}, {sig(self.p_holm[i], 2)}{mark}"
+            out[label(value)] = [cells[c] for c in names]
+        return out
 
     def summary(self) -> dict[str, list]:
         """Per claim: in how many settings it survives, and the range of its placebo and Holm p-values.
@@ -1039,8 +1292,8 @@ class MatchSensitivity:
         Examples
         --------
         >>> from railride.figures.trust import MatchSensitivity
-        >>> s = MatchSensitivity(["x", "x"], [1.0, 2.0], [1.0, 1.0], [(0.7, 1.4)] * 2, [0.03] * 2, [4, 4], [4, 3],
-        ...                      [0.001, 0.2], [0.005, 0.6], 0.05, 2000, 0)
+        >>> s = MatchSensitivity(["x", "x"], [1.0, 2.0], [1.0, 1.0], [(20.0, 250.0)] * 2, [(0.7, 1.4)] * 2,
+        ...                      [0.03] * 2, [4, 4], [4, 3], [0.001, 0.2], [0.005, 0.6], 0.05, 2000, 0)
         >>> s.summary()["p Holm (min–max)"]
         ['0.005–0.6']
         """
@@ -1069,6 +1322,7 @@ def match_sensitivity_data(
     prominence_factors: ArrayLike = (1 / 3, 1.0, 3.0),
     scale_ranges: tuple[tuple[float, float], ...] = (evidence.PLACEBO_SCALE_RANGE,),
     exclusions: ArrayLike = (evidence.PLACEBO_EXCLUSION,),
+    speed_ranges_kmh: Sequence[tuple[float, float]] | None = None,
     n_draws: int = 2_000,
     seed: int = 0,
     merge_kmh: float = evidence.MERGE_KMH,
@@ -1082,7 +1336,9 @@ def match_sensitivity_data(
     threshold divided and multiplied by 3, with the default placebo settings; pass
     ``windows_kmh=None`` (each claim's own window), ``prominence_factors=[1.0]``,
     ``scale_ranges=SENSITIVITY_SCALE_RANGES`` and ``exclusions=SENSITIVITY_EXCLUSIONS``
-    to show what the placebo settings do instead.
+    to show what the placebo settings do instead, or ``speed_ranges_kmh`` to count
+    the minima and test them over part of the speeds only (where the filtering
+    velocities crowd less, above 50 km/h say).
 
     Parameters
     ----------
@@ -1098,6 +1354,9 @@ def match_sensitivity_data(
         Ranges of the placebo scales.
     exclusions : array_like
         Excluded bands of ``|ln s|``.
+    speed_ranges_kmh : sequence of (float, float), optional
+        Speed ranges [km/h] within each claim's own (20–250 km/h): only the minima inside one are counted, and
+        the placebo test runs over it. None: each claim's own range.
     n_draws : int
         Placebo scales per test (the grid runs many tests: fewer than :func:`match_claims_data`).
     seed : int
@@ -1110,14 +1369,15 @@ def match_sensitivity_data(
     Returns
     -------
     MatchSensitivity
-        Rows ordered by scale range, exclusion, prominence factor, window, claim.
+        Rows ordered by scale range, exclusion, prominence factor, speed range, window, claim.
 
     Raises
     ------
     TypeError
-        If ``scale_ranges`` is not a sequence of pairs, or a value has the wrong type.
+        If ``scale_ranges`` or ``speed_ranges_kmh`` is not a sequence of pairs, or a value has the wrong type.
     ValueError
-        If a grid is empty or holds a value outside its domain, or ``alpha`` is not in (0, 1).
+        If a grid is empty or holds a value outside its domain, a speed range does not lie within a claim's, or
+        ``alpha`` is not in (0, 1).
 
     Examples
     --------
@@ -1127,6 +1387,10 @@ def match_sensitivity_data(
     ...                               n_draws=200)
     >>> len(s.claim), s.summary()["settings"]
     (10, [2, 2, 2, 2, 2])
+    >>> s = ft.match_sensitivity_data(rr.PAPER_VEHICLE, windows_kmh=None, prominence_factors=[1.0], n_draws=200,
+    ...                               speed_ranges_kmh=[(20.0, 250.0), (50.0, 250.0)])
+    >>> s.table("speeds")["claim"][0], list(s.table("speeds"))[1:]
+    ('PSD at C, bounce (Fig. 10a)', ['20–250 km/h', '50–250 km/h'])
     """
     alpha = _alpha(alpha)
     if isinstance(scale_ranges, (str, bytes)) or not isinstance(scale_ranges, (tuple, list)) or not scale_ranges:
@@ -1136,6 +1400,8 @@ def match_sensitivity_data(
 
     excl = [float(x) for x in np.atleast_1d(real_array("exclusions", exclusions, "")).ravel()]
     claims = _match_claims(vehicle, track)
+    own = [(float(c.speed_kmh[0]), float(c.speed_kmh[-1])) for c in claims]
+    range_sets = [own] if speed_ranges_kmh is None else [[r] * len(claims) for r in _ranges(speed_ranges_kmh, own)]
     window_sets = [[c.window_kmh for c in claims]]
     if windows_kmh is not None:
         window_sets = [[w] * len(claims) for w in _grid("windows_kmh", windows_kmh)]
@@ -1145,6 +1411,7 @@ def match_sensitivity_data(
             "claim",
             "window_kmh",
             "prominence_factor",
+            "speed_range_kmh",
             "scale_range",
             "exclusion",
             "m",
@@ -1156,24 +1423,27 @@ def match_sensitivity_data(
     for scale_range in scale_ranges:
         for x in excl:
             for factor in factors:
-                minima = [c.minima(factor, merge_kmh) for c in claims]
-                for windows in window_sets:
+                found = [c.minima(factor, merge_kmh) for c in claims]
+                for ranges, windows in itertools.product(range_sets, window_sets):
+                    minima = [x[(x >= lo) & (x <= hi)] for x, (lo, hi) in zip(found, ranges, strict=True)]
                     tests = _test_claims(
                         vehicle,
                         claims,
                         minima,
                         windows,
+                        ranges,
                         scale_range=scale_range,
                         exclusion=x,
                         n_draws=n_draws,
                         seed=seed,
                     )
                     p = [t.p_value for t in tests]
-                    for c, w, t, q in zip(claims, windows, tests, evidence.holm_adjust(p), strict=True):
+                    for c, r, w, t, q in zip(claims, ranges, windows, tests, evidence.holm_adjust(p), strict=True):
                         for name, value in (
                             ("claim", c.name),
                             ("window_kmh", w),
                             ("prominence_factor", factor),
+                            ("speed_range_kmh", r),
                             ("scale_range", tuple(t.scale_range)),
                             ("exclusion", t.exclusion),
                             ("m", t.m),
@@ -1182,7 +1452,9 @@ def match_sensitivity_data(
                             ("p_holm", float(q)),
                         ):
                             rows[name].append(value)
-    return MatchSensitivity(**rows, alpha=alpha, n_draws=int(n_draws), seed=int(seed))
+    return MatchSensitivity(
+        **rows, alpha=alpha, n_draws=int(n_draws), seed=int(seed), label={c.name: c.label for c in claims}
+    )
 
 
 @dataclass(frozen=True)
@@ -1193,6 +1465,8 @@ class PlaceboDistribution:
     ----------
     claim : str
         The claim.
+    label : str
+        The claim, short.
     m, k : int
         Minima, and matches at the true scale.
     count : ndarray of int, shape (m + 1,)
@@ -1216,6 +1490,7 @@ class PlaceboDistribution:
     """
 
     claim: str
+    label: str
     m: int
     k: int
     count: NDArray[np.int64]
@@ -1271,6 +1546,7 @@ def placebo_distribution_data(claims: MatchClaims, claim: int | str = 0) -> Plac
     counts = np.bincount(t.k_placebo, minlength=t.m + 1)
     return PlaceboDistribution(
         claim=claims.claim[i],
+        label=claims.label[i],
         m=t.m,
         k=t.k,
         count=np.arange(t.m + 1),
@@ -1337,7 +1613,7 @@ def plot_placebo_distribution(data: PlaceboDistribution, *, ax=None) -> PlaceboP
     >>> fig, axes = plt.subplots(1, 2)
     >>> drawn = [ft.plot_placebo_distribution(ft.placebo_distribution_data(c, i), ax=a) for i, a in enumerate(axes)]
     >>> drawn[1].ax is axes[1], drawn[1].ax.get_xlabel()
-    (True, 'minima within 2 km/h of a scaled prediction')
+    (True, 'minima within 2 km/h')
     >>> plt.close(fig)
     """
     from railride.formatting import fixed, sig
@@ -1345,18 +1621,46 @@ def plot_placebo_distribution(data: PlaceboDistribution, *, ax=None) -> PlaceboP
 
     if ax is None:
         with house_style():
-            _, ax = paper_figure("trust-placebo", height_in=3.2)
+            _, ax = paper_figure("trust-placebo-one", height_in=3.4)
     bars = ax.bar(data.count, data.share, width=0.8, color="0.65", label=f"{data.n_draws} placebo scales")
-    observed = ax.axvline(
-        data.k, color="#c0392b", lw=2.0, label=f"true scale: {data.k} of {data.m} (p = {sig(data.p_value, 2)})"
-    )
+    observed = ax.axvline(data.k, color="#c0392b", lw=2.0, label="true scale")
     ax.set_xlim(-0.6, data.m + 0.6)
-    ax.set_ylim(0.0, 1.45 * float(data.share.max()))  # head room for the legend
-    ax.set_xlabel(f"minima within {fixed(data.window_kmh, 0)} km/h of a scaled prediction")
-    ax.set_ylabel("share of placebo scales")
-    ax.set_title(data.claim, fontsize=9)
-    ax.legend(loc="upper left", fontsize=8, frameon=True, framealpha=0.9)
+    ax.xaxis.set_major_locator(MaxNLocator(integer=True))
+    ax.set_ylim(0.0, 1.3 * float(data.share.max()))
+    ax.set_xlabel(f"minima within {fixed(data.window_kmh, 0)} km/h")
+    ax.set_ylabel("share of scales")
+    ax.set_title(f"{data.label}: {data.k} of {data.m}, p = {sig(data.p_value, 2)}")
     return PlaceboPlot(ax, bars, observed)
+
+
+@styled
+def plot_placebo_distributions(data: MatchClaims, *, ax=None):
+    """The placebo distribution of every match claim, one panel each (:func:`plot_placebo_distribution`).
+
+    Parameters
+    ----------
+    data : MatchClaims
+        From :func:`match_claims_data`.
+    ax : sequence of Axes, optional
+        Draw into these, one per claim, instead of a new figure.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+
+    Examples
+    --------
+    >>> import railride as rr
+    >>> from railride.figures import trust as ft
+    >>> fig = ft.plot_placebo_distributions(ft.match_claims_data(rr.PAPER_VEHICLE, n_draws=200))
+    >>> len(fig.axes), fig.axes[0].get_title()
+    (5, 'PSD at C, bounce (Fig. 10a): 5 of 5, p = 0.005')
+    """
+    n = len(data.claim)
+    fig, axes = paper_figure("trust-placebo", n, 1, height_in=1.75 * n + 0.6, ax=ax)
+    drawn = [plot_placebo_distribution(placebo_distribution_data(data, i), ax=a) for i, a in enumerate(np.ravel(axes))]
+    fig.legend(handles=[drawn[0].bars, drawn[0].observed], loc="outside lower center", ncol=2)
+    return fig
 
 
 @dataclass(frozen=True)
@@ -1410,11 +1714,13 @@ class Sensitivity250:
         >>> Sensitivity250(["base"], [1.9], [1.8], [2.0]).columns()["class at B2 (Table 2)"]
         ['medium']
         """
+        from railride.formatting import fixed
+
         return {
             "case": self.case,
-            "C": [round(x, 3) for x in self.C],
-            "B1": [round(x, 3) for x in self.B1],
-            "B2": [round(x, 3) for x in self.B2],
+            "N_MVZ at C": [fixed(x, 3) for x in self.C],
+            "at B1": [fixed(x, 3) for x in self.B1],
+            "at B2": [fixed(x, 3) for x in self.B2],
             "ranking": self.ranking(),
             "class at B2 (Table 2)": [rr.comfort_category(x) for x in self.B2],
         }
@@ -1491,5 +1797,61 @@ def sensitivity_250_data(vehicle: rr.Vehicle, track: str = "low", speed_kmh: flo
     )
 
 
-BOOK_FIGURES: dict[str, PaperFigure] = {}
-"""The book's own figures in this chapter (beyond the paper), by key."""
+ROUGH_STRETCH = (1.0,) * 9 + (3.0,)
+"""Relative amplitudes of the sectioned track of the chapter: a zone of ten equal sections, the last three times
+as rough as the others (the same overall rms as the stationary track: :func:`railride.standard.section_envelope`)."""
+
+
+def _standard_figure(vehicle: rr.Vehicle) -> StandardSweep:
+    return standard_sweep_data(vehicle, [50.0, 150.0, 250.0], sections=ROUGH_STRETCH)
+
+
+def _psd_map_figure(vehicle: rr.Vehicle) -> tuple[PsdMap, tuple[FilteringLines, ...]]:
+    from railride import maps
+
+    speeds = np.arange(20.0, 250.0 + 1e-9, 1.0)
+    return maps.psd_map(vehicle, speeds, np.geomspace(0.3, 20.0, 300)), maps.filtering_lines(vehicle, 30)
+
+
+def _comfort_map_figure(vehicle: rr.Vehicle) -> tuple[ComfortBendingMap, tuple[FilteringLines, ...]]:
+    from railride import maps
+
+    speeds = np.arange(40.0, 250.0 + 1e-9, 2.0)
+    bending = np.round(np.arange(7.0, 10.0 + 1e-9, 0.25), 2)
+    return maps.comfort_bending_map(vehicle, speeds, bending), maps.filtering_lines(vehicle, 10)
+
+
+BOOK_FIGURES: dict[str, PaperFigure] = {
+    "trust-standard": PaperFigure(
+        "trust-standard", "Standard method against the Gaussian shortcut", _standard_figure, plot_standard_vs_gaussian
+    ),
+    "trust-rms5": PaperFigure(
+        "trust-rms5",
+        "The 5-s rms values at 250 km/h",
+        _standard_figure,
+        lambda data: plot_rms_distribution(data, 250.0, "C"),
+    ),
+    "trust-sperling": PaperFigure(
+        "trust-sperling",
+        "Sperling's index and the comfort index",
+        lambda vehicle: index_comparison_data(vehicle, np.arange(20.0, 250.0 + 1e-9, 1.0)),
+        plot_index_comparison,
+    ),
+    "trust-placebo": PaperFigure(
+        "trust-placebo",
+        "Placebo distributions of the match claims",
+        lambda vehicle: match_claims_data(vehicle, n_draws=2000),
+        plot_placebo_distributions,
+    ),
+    "trust-psd-map": PaperFigure(
+        "trust-psd-map", "The acceleration PSD as a map", _psd_map_figure, lambda data: plot_psd_map(*data)
+    ),
+    "trust-comfort-map": PaperFigure(
+        "trust-comfort-map",
+        "The comfort index as a map",
+        _comfort_map_figure,
+        lambda data: plot_comfort_bending_map(*data),
+    ),
+}
+"""The book's own figures in this chapter (beyond the paper), by key: each drawn as the chapter draws it (the
+legibility test checks them for Table 1; the grids are coarser than the chapter's where that only thins the data)."""
