@@ -560,9 +560,9 @@ def plot_comfort_bending_map(
     >>> import railride as rr
     >>> from railride import maps
     >>> from railride.figures import trust as ft
-    >>> m = maps.comfort_bending_map(rr.PAPER_VEHICLE, [100.0, 110.0, 120.0], [7.5, 8.5])
+    >>> m = maps.comfort_bending_map(rr.PAPER_VEHICLE, [100.0, 110.0, 120.0], [7.5, 8.5])  # 3 panels, 1 colour bar
     >>> len(ft.plot_comfort_bending_map(m, maps.filtering_lines(rr.PAPER_VEHICLE, 3), trend_kmh=None).axes)
-    6
+    4
     """
     from scipy.ndimage import uniform_filter1d
 
