@@ -182,6 +182,9 @@ def test_each_setting_of_the_grid_is_holm_adjusted_on_its_own(grid):
         np.testing.assert_allclose(grid.p_holm[block], evidence.holm_adjust(grid.p_placebo[block]))
     summary = grid.summary()
     assert summary["settings"] == [6] * 5 and summary["claim"] == list(dict.fromkeys(grid.claim))
+    held = grid.settings_held()
+    assert list(held) == [grid.label[c] for c in summary["claim"]]
+    assert [f"{h} of {n}" for h, n in held.values()] == summary["survives in"]
 
 
 def test_a_speed_range_of_the_grid_is_the_placebo_test_of_the_minima_inside_it():

@@ -1281,6 +1281,28 @@ class MatchSensitivity:
             out[label(value)] = [cells[c] for c in names]
         return out
 
+    def settings_held(self) -> dict[str, tuple[int, int]]:
+        """Per claim (by its short label, else its name): in how many settings it holds, and how many there are.
+
+        Returns
+        -------
+        dict of str to (int, int)
+
+        Examples
+        --------
+        >>> from railride.figures.trust import MatchSensitivity
+        >>> s = MatchSensitivity(["x", "x"], [1.0, 2.0], [1.0, 1.0], [(20.0, 250.0)] * 2, [(0.7, 1.4)] * 2,
+        ...                      [0.03] * 2, [4, 4], [4, 3], [0.001, 0.2], [0.005, 0.6], 0.05, 2000, 0, {"x": "X"})
+        >>> s.settings_held()
+        {'X': (1, 2)}
+        """
+        out: dict[str, tuple[int, int]] = {}
+        for c, ok in zip(self.claim, self.survives, strict=True):
+            key = (self.label or {}).get(c, c)
+            held, n = out.get(key, (0, 0))
+            out[key] = (held + int(ok), n + 1)
+        return out
+
     def summary(self) -> dict[str, list]:
         """Per claim: in how many settings it survives, and the range of its placebo and Holm p-values.
 
