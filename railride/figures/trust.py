@@ -1644,7 +1644,9 @@ def plot_placebo_distribution(data: PlaceboDistribution, *, ax=None) -> PlaceboP
     if ax is None:
         with house_style():
             _, ax = paper_figure("trust-placebo-one", height_in=3.4)
-    bars = ax.bar(data.count, data.share, width=0.8, color="0.65", label=f"{data.n_draws} placebo scales")
+    bars = ax.bar(
+        data.count, data.share, width=0.8, color="0.65", label=f"{data.n_draws:,} placebo scales".replace(",", " ")
+    )
     observed = ax.axvline(data.k, color="#c0392b", lw=2.0, label="true scale")
     ax.set_xlim(-0.6, data.m + 0.6)
     ax.xaxis.set_major_locator(MaxNLocator(integer=True))
