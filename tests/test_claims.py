@@ -265,4 +265,5 @@ def test_the_readme_quotes_the_verdict_the_claims_give_for_table_1(paper_verdict
     from pathlib import Path
 
     readme = (Path(__file__).resolve().parents[1] / "README.md").read_text(encoding="utf-8")
-    assert f"\n{claims.summary(list(paper_verdicts.values()))}\n" in readme, "README.md: update the summary line of the claims"
+    line = claims.summary(list(paper_verdicts.values()))
+    assert f"\n{line}\n" in readme, f"README.md: the summary line of the claims is now {line!r}"
