@@ -2,20 +2,27 @@
 
 Every departure of the library from the printed text lives in
 ``data/errata.toml``, read into :data:`ERRATA`. The paper's claims, its numbers
-and statements with a verdict computed for any vehicle, are in
-:mod:`railride.claims`.
+and statements, are the entries of ``data/claims/CHAPTER.toml``
+(:func:`claim_entries`, :func:`printed_value`); :mod:`railride.claims` judges
+them for any vehicle.
 """
 
 from __future__ import annotations
 
 import tomllib
 from dataclasses import dataclass
+from functools import cache
 from importlib import resources
+from types import MappingProxyType
+from typing import Any
 
 from railride.modal import natural_frequencies
 from railride.vehicle import PAPER_VEHICLE, Vehicle, checked_vehicle
 
 __all__ = [
+    "CLAIM_CHAPTERS",
+    "claim_entries",
+    "printed_value",
     "is_paper_vehicle",
     "ERRATA",
     "Erratum",
@@ -160,3 +167,65 @@ def errata_columns() -> dict[str, list[str]]:
     True
     """
     return {name: [getattr(e, name) for e in ERRATA] for name in ("location", "printed", "implemented", "evidence")}
+
+
+CLAIM_CHAPTERS = ("model", "comfort", "filtering", "results")
+"""The book's chapters whose claims are data (``data/claims/CHAPTER.toml``), in the paper's order."""
+
+
+@cache
+def claim_entries() -> tuple[tuple[str, MappingProxyType[str, Any]], ...]:
+    """Every entry of ``data/claims/CHAPTER.toml``, chapter by chapter in the paper's order, each in file order.
+
+    The fields as written (read once); :func:`railride.claims.all_claims` validates them into claims.
+
+    Returns
+    -------
+    tuple of (str, mapping)
+        ``(chapter, fields)`` per claim; the mappings are read-only.
+
+    Examples
+    --------
+    >>> chapter, fields = claim_entries()[0]
+    >>> chapter, fields["id"], fields["paper"]
+    ('model', 'f-bounce', 1.17)
+    """
+    return tuple(
+        (chapter, MappingProxyType(entry))
+        for chapter in CLAIM_CHAPTERS
+        for entry in _data(f"claims/{chapter}.toml").get("claim", [])
+    )
+
+
+def printed_value(claim_id: str) -> float:
+    """The number the paper prints for claim ``claim_id`` (its ``paper`` field), in the claim's unit.
+
+    Parameters
+    ----------
+    claim_id : str
+        An id of ``data/claims`` (e.g. ``"f-bounce"``, ``"n-mv-c-250"``).
+
+    Returns
+    -------
+    float
+
+    Raises
+    ------
+    TypeError
+        If ``claim_id`` is not a string.
+    ValueError
+        For an unknown id, or a claim without a number.
+
+    Examples
+    --------
+    >>> printed_value("v-bogie-rigid-max")
+    30.0
+    """
+    if not isinstance(claim_id, str):
+        raise TypeError(f"a claim id is a string, got {type(claim_id).__name__}")
+    fields = next((f for _, f in claim_entries() if f.get("id") == claim_id), None)
+    if fields is None:
+        raise ValueError(f"no claim with id {claim_id!r}")
+    if fields.get("paper") is None:
+        raise ValueError(f"claim {claim_id!r} states no number")
+    return float(fields["paper"])

@@ -13,6 +13,7 @@ Not to be confused with the *geometric filtering* of the wheelbases
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -22,6 +23,8 @@ from scipy import signal
 from railride._checks import band, frequency, positive_scalar, show
 
 __all__ = [
+    "HALF_POWER",
+    "SENSITIVE_BAND_HZ",
     "WeightingConstants",
     "EN12299_WB",
     "PAPER_LITERAL_WB",
@@ -33,6 +36,12 @@ __all__ = [
     "GainPeak",
     "gain_peak",
 ]
+
+HALF_POWER = 1 / math.sqrt(2)
+"""The 3-dB share of the maximum gain: a filter's band in the usual (half-power) sense."""
+
+SENSITIVE_BAND_HZ = (4.0, 16.0)
+"""The interval of the body's higher sensitivity to vertical vibration that the paper's section 3 names [Hz]."""
 
 
 @dataclass(frozen=True)

@@ -32,17 +32,15 @@ from __future__ import annotations
 
 import math
 import numbers
-import tomllib
 from collections.abc import Callable, Hashable, Iterable
 from dataclasses import dataclass
 from functools import cache
-from importlib import resources
 from typing import Any
 
 import numpy as np
 
 from railride import formatting
-from railride.paper import is_paper_vehicle
+from railride.paper import CLAIM_CHAPTERS, claim_entries, is_paper_vehicle, printed_value
 from railride.vehicle import PAPER_VEHICLE, Vehicle, checked_vehicle
 
 __all__ = [
@@ -70,7 +68,7 @@ __all__ = [
     "text_table",
 ]
 
-CHAPTERS = ("model", "comfort", "filtering", "results")
+CHAPTERS = CLAIM_CHAPTERS
 """The book's chapters whose claims are data (``data/claims/CHAPTER.toml``), in the paper's order."""
 
 CRITERIA = ("value", "upper_bound", "lower_bound", "majority", "statement")
@@ -500,10 +498,8 @@ def all_claims() -> tuple[Claim, ...]:
     """
     _load_functions()
     out: list[Claim] = []
-    for chapter in CHAPTERS:
-        text = resources.files("railride").joinpath(f"data/claims/{chapter}.toml").read_text(encoding="utf-8")
-        for entry in tomllib.loads(text).get("claim", []):
-            out.append(Claim(chapter=chapter, **entry))
+    for chapter, entry in claim_entries():
+        out.append(Claim(chapter=chapter, **entry))
     ids = [c.id for c in out]
     twice = sorted({i for i in ids if ids.count(i) > 1})
     if twice:
@@ -577,33 +573,8 @@ def claim_function(claim_id: str) -> Callable[[Evidence], Finding]:
     return _FUNCTIONS[claim_id]
 
 
-def paper_value(claim_id: str) -> float:
-    """The paper's number of claim ``claim_id``, in the claim's unit.
-
-    Parameters
-    ----------
-    claim_id : str
-
-    Returns
-    -------
-    float
-
-    Raises
-    ------
-    TypeError
-        If ``claim_id`` is not a string.
-    ValueError
-        For an unknown id, or a claim without a number.
-
-    Examples
-    --------
-    >>> paper_value("v-bogie-rigid-max")
-    30.0
-    """
-    c = get_claim(claim_id)
-    if c.paper is None:
-        raise ValueError(f"claim {claim_id!r} states no number")
-    return float(c.paper)
+paper_value = printed_value
+"""The paper's number of a claim, in the claim's unit (:func:`railride.paper.printed_value`)."""
 
 
 def judge(c: Claim, finding: Finding, paper_vehicle: bool) -> Verdict:

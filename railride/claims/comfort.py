@@ -17,7 +17,7 @@ from railride.claims.base import Evidence, Finding, claim
 from railride.comfort import DEFAULT_BANDS_HZ, comfort_grid
 from railride.response import POINTS, point_transfer
 from railride.vehicle import Vehicle, checked_vehicle
-from railride.weighting import EN12299_WB, WeightingConstants, gain_peak, weighting_gain
+from railride.weighting import EN12299_WB, HALF_POWER, SENSITIVE_BAND_HZ, WeightingConstants, gain_peak, weighting_gain
 
 __all__ = [
     "SENSITIVE_BAND_HZ",
@@ -36,12 +36,6 @@ __all__ = [
     "wa_lowpass_q",
     "a95_gaussian",
 ]
-
-SENSITIVE_BAND_HZ = (4.0, 16.0)
-"""The interval of the body's higher sensitivity to vertical vibration that section 3 names [Hz]."""
-
-HALF_POWER = 1 / math.sqrt(2)
-"""The 3-dB share of the maximum gain: a filter's band in the usual (half-power) sense."""
 
 THIRD_OCTAVE = 2 ** (1 / 3)
 """The ratio of a third-octave, the step at which EN 12299 and ISO 2631-1 tabulate their weightings."""

@@ -18,7 +18,6 @@ from numpy.typing import ArrayLike, NDArray
 from railride import formatting, paper
 from railride._checks import band, frequency_scalar, speed_kmh
 from railride.beam import mode_shape
-from railride.claims.comfort import HALF_POWER, SENSITIVE_BAND_HZ
 from railride.comfort import (
     COMFORT_SCALE,
     DEFAULT_BANDS_HZ,
@@ -34,7 +33,9 @@ from railride.response import POINTS, acceleration_psd, accepted_vehicle, band_w
 from railride.vehicle import Vehicle, checked_vehicle
 from railride.weighting import (
     EN12299_WB,
+    HALF_POWER,
     PAPER_LITERAL_WB,
+    SENSITIVE_BAND_HZ,
     GainPeak,
     WeightingConstants,
     gain_peak,
@@ -66,7 +67,7 @@ __all__ = [
 
 PAPER_SENSITIVE_RANGE_HZ = SENSITIVE_BAND_HZ
 """The range of frequencies where, in the paper's words (section 3), the body is most sensitive [Hz]
-(:data:`railride.claims.comfort.SENSITIVE_BAND_HZ`, the claim that judges it)."""
+(:data:`railride.weighting.SENSITIVE_BAND_HZ`; :mod:`railride.claims.comfort` judges it)."""
 
 _F_PLOT_HZ = (0.1, 400.0)  # the frequency axis of Figs. 2 and 3
 

@@ -28,7 +28,7 @@ from railride.geometric import (
     plane_inputs,
     wheelset_phases,
 )
-from railride.paper import PAPER_ITEMS, is_paper_vehicle, resonance_frequencies
+from railride.paper import PAPER_ITEMS, is_paper_vehicle, printed_value, resonance_frequencies
 from railride.plotting import paper_figure, styled
 from railride.vehicle import PAPER_VEHICLE, Vehicle, checked_vehicle  # noqa: F401 (PAPER_VEHICLE: the doctests)
 
@@ -499,9 +499,7 @@ def _velocity_data(vehicle, equations, bound_ids, freq, n_max) -> FilteringVeloc
                 families[name, fam.equation] = fam
     bounds: dict[int, tuple[tuple[float, str], ...]] = {eq: () for eq in equations}
     if is_paper_vehicle(vehicle):  # the text's bounds are claims about Table 1 only
-        from railride.claims import paper_value
-
-        bounds = {eq: tuple((paper_value(i), name) for i, name in bound_ids[eq]) for eq in equations}
+        bounds = {eq: tuple((printed_value(i), name) for i, name in bound_ids[eq]) for eq in equations}
     return FilteringVelocityData(tuple(equations), freq, families, bounds)
 
 

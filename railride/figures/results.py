@@ -28,7 +28,7 @@ from railride.comfort import comfort_grid, comfort_index
 from railride.figures.base import PaperFigure
 from railride.figures.filtering import EQUATION_STYLE, mark_families
 from railride.geometric import FilterFamily, filtering_family, filtering_velocities, n_max_below
-from railride.paper import PAPER_ITEMS, is_paper_vehicle, resonance_frequencies
+from railride.paper import PAPER_ITEMS, is_paper_vehicle, printed_value, resonance_frequencies
 from railride.plotting import POINT_COLORS, paper_figure, styled
 from railride.response import POINTS, PointTransfer, acceleration_psd, accepted_vehicle, point_transfer
 from railride.vehicle import PAPER_VEHICLE, Vehicle, checked_vehicle  # noqa: F401 (PAPER_VEHICLE: the doctests)
@@ -797,8 +797,6 @@ def fig12_data(vehicle: Vehicle, *, track: str = "low", speeds_kmh: Sequence[flo
     >>> round(float(d.n_mv[0, 0]), 3), d.paper_250["C"]
     (1.921, 1.91)
     """
-    from railride.claims import paper_value
-
     v = accepted_vehicle(vehicle)  # refused in the words of every other comfort path
     s = SPEEDS_FIG12_KMH if speeds_kmh is None else _speeds("speeds_kmh", speeds_kmh)
     tr = point_transfer(v, comfort_grid(vehicle=v, speed_kmh=s))
@@ -806,7 +804,7 @@ def fig12_data(vehicle: Vehicle, *, track: str = "low", speeds_kmh: Sequence[flo
     n_mv = np.stack([np.atleast_1d(getattr(ci, p)) for p in POINTS])
     paper = None
     if is_paper_vehicle(v) and track == "low":
-        paper = {p: paper_value(f"n-mv-{p.lower()}-250") for p in POINTS}
+        paper = {p: printed_value(f"n-mv-{p.lower()}-250") for p in POINTS}
     return Fig12Data(np.asarray(s, dtype=float), n_mv, paper, tr, track)
 
 
