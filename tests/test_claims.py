@@ -267,3 +267,14 @@ def test_the_readme_quotes_the_verdict_the_claims_give_for_table_1(paper_verdict
     readme = (Path(__file__).resolve().parents[1] / "README.md").read_text(encoding="utf-8")
     line = claims.summary(list(paper_verdicts.values()))
     assert f"\n{line}\n" in readme, f"README.md: the summary line of the claims is now {line!r}"
+
+
+def test_the_summary_says_when_no_selected_claim_applies_to_the_vehicle():
+    other = rr.PAPER_VEHICLE.replace(carbody_mass=40e3)
+    table1_only = claims.evaluate(other, ids=["f-bounce", "n-mv-c-250"])
+    assert all(v.status == NOT_APPLICABLE for v in table1_only)
+    assert claims.summary(table1_only) == "none of the 2 claims applies: they are about the vehicle of Table 1"
+    assert claims.summary(table1_only[:1]) == "the claim does not apply: it is about the vehicle of Table 1"
+    mixed = claims.evaluate(other, ids=["f-bounce", "comfort-rises"])
+    assert claims.summary(mixed).endswith("; 1 about the vehicle of Table 1 does not apply")
+    assert claims.summary([]) == "no claims were selected"

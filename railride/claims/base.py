@@ -699,9 +699,19 @@ def summary(verdicts: Iterable[Verdict]) -> str:
     --------
     >>> summary(evaluate(ids=["f-bounce", "v-eq30-pitch"]))
     '1 of 2 claims holds (1 within the tolerance); 1 does not'
+    >>> import railride as rr
+    >>> summary(evaluate(rr.PAPER_VEHICLE.replace(carbody_mass=40e3), ids=["f-bounce", "n-mv-c-250"]))
+    'none of the 2 claims applies: they are about the vehicle of Table 1'
     """
     vs = list(verdicts)
     judged = [v for v in vs if v.status != NOT_APPLICABLE]
+    n_na = len(vs) - len(judged)
+    if not vs:
+        return "no claims were selected"
+    if not judged:
+        if n_na == 1:
+            return "the claim does not apply: it is about the vehicle of Table 1"
+        return f"none of the {n_na} claims applies: they are about the vehicle of Table 1"
     n_hold = sum(v.holds for v in judged)
     n_within = sum(v.status == WITHIN for v in judged)
     n_fail = len(judged) - n_hold
@@ -710,9 +720,8 @@ def summary(verdicts: Iterable[Verdict]) -> str:
         text += f" ({n_within} within the tolerance)"
     if n_fail:
         text += f"; {n_fail} {'does' if n_fail == 1 else 'do'} not"
-    n_na = len(vs) - len(judged)
     if n_na:
-        text += f"; {n_na} about the vehicle of Table 1 do not apply"
+        text += f"; {n_na} about the vehicle of Table 1 {'does' if n_na == 1 else 'do'} not apply"
     return text
 
 
