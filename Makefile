@@ -1,7 +1,8 @@
 # railride: every task sets up its own pinned environment in .venv first.
 #   make book   re-execute every chapter (make notebooks), then build the HTML book into _build/html
 #   make test   lint, library tests, notebook checks (nbval) and doctests under a second OpenBLAS kernel, the strict
-#               book build from the notebooks nbval has just checked, and that book in a browser
+#               book build from the notebooks nbval has just checked, then that book in a browser and two chapters
+#               in JupyterLab, side by side
 #   make lab    open the chapters (book/) in JupyterLab, from the pinned environment
 #   make notebooks   re-execute the notebooks in place after changing the library
 #   make bench  speed benchmarks: the comfort-index sweep and the EN 12299 time-domain method
@@ -59,7 +60,10 @@ book: notebooks
 	$(JUPYTER_BOOK)
 	@echo "The book is at _build/html/index.html"
 
-test: lint unit nbval bookcheck browser labcheck
+# The browser and JupyterLab checks wait on pages more than they compute: they run side by side (their output kept
+# apart), after the build the browser check reads; Chromium is installed once before them.
+test: lint unit nbval bookcheck chromium
+	$(MAKE) --no-print-directory -j2 --output-sync=target browser labcheck
 
 lint: $(STAMP)
 	$(BIN)/ruff check railride tests benchmarks tools book
