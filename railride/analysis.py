@@ -27,7 +27,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from scipy.signal import find_peaks
 
-from railride._checks import positive_array, real_array, scalar
+from railride._checks import positive_array, positive_scalar, real_array, scalar
 from railride.geometric import FilterFamily
 
 __all__ = [
@@ -515,16 +515,13 @@ def resonance_bands(freq: dict[str, float]) -> dict[str, tuple[float, float]]:
     ...                                                                 "bending": 8.0}).items()}
     {'bounce': (0.9, 1.3), 'pitch': (0.5, 0.9), 'bending': (6.5, 9.5)}
     """
-    b, p, c = (scalar(f"freq[{k!r}]", freq[k], "Hz") for k in ("bounce", "pitch", "bending"))
-    for name, f in (("bounce", b), ("pitch", p), ("bending", c)):
-        if not 0 < f < np.inf:
-            raise ValueError(f"freq[{name!r}] must be positive and finite, got {f!r} Hz")
+    b, p, c = (positive_scalar(f"freq[{k!r}]", freq[k], "Hz") for k in ("bounce", "pitch", "bending"))
     if b == p:
         raise ValueError(f"bounce and pitch frequencies coincide ({b!r} Hz): a peak cannot be named by its band")
-    (low, f_low), (high, f_high) = sorted((("bounce", b), ("pitch", p)), key=lambda item: item[1])
-    m = 0.5 * (b + p)
-    rigid = {low: (max(2 * f_low - m, 0.5 * f_low), m), high: (m, 2 * f_high - m)}
-    return {"bounce": rigid["bounce"], "pitch": rigid["pitch"], "bending": (max(c - 1.5, 0.5 * c), c + 1.5)}
+    f_lo, f_hi, m = min(b, p), max(b, p), 0.5 * (b + p)
+    lower, upper = (max(2 * f_lo - m, 0.5 * f_lo), m), (m, 2 * f_hi - m)
+    bounce, pitch = (lower, upper) if b < p else (upper, lower)
+    return {"bounce": bounce, "pitch": pitch, "bending": (max(c - 1.5, 0.5 * c), c + 1.5)}
 
 
 def dominant_band(f_hz: ArrayLike, psd: ArrayLike, bands: dict[str, tuple[float, float]]) -> NDArray[np.str_]:
