@@ -14,7 +14,7 @@ STAMP   = $(VENV)/.installed
 # pytest-xdist workers for the library tests and the notebook checks: one per core
 JOBS   ?= auto
 
-.PHONY: book test lint unit nbval bookcheck browser labcheck chromium lab notebooks bench clean
+.PHONY: book test lint unit nbval bookcheck browser screenshots labcheck chromium lab notebooks bench clean
 
 # Every kernel a target starts (the book build, nbval, papermill, make notebooks) uses a fresh IPython profile of the
 # project's own (tools/ipython_kernel_config.py): no user startup files, and no kernel warning a reader must ignore.
@@ -42,9 +42,14 @@ endif
 SECOND = OPENBLAS_CORETYPE=$(SECOND_KERNEL) NPY_DISABLE_CPU_FEATURES="$(SECOND_NUMPY)"
 CORE   = $(BIN)/python -c 'import numpy' 2>&1 | sed -n 's/^Core: //p' | head -n 1
 
+# uv (pinned in requirements.txt) installs the pinned environment in under a minute where pip takes nearly three;
+# where uv cannot reach the package index (a proxy it does not know, say) pip installs the same pins.
+UV = $(shell grep -m 1 '^uv==' requirements.txt)
 $(STAMP): requirements.txt pyproject.toml
 	$(PYTHON) -m venv $(VENV)
-	$(BIN)/python -m pip install --quiet --disable-pip-version-check -r requirements.txt
+	$(BIN)/python -m pip install --quiet --disable-pip-version-check $(UV)
+	$(BIN)/uv pip install --quiet --python $(BIN)/python --compile-bytecode -r requirements.txt || \
+	  $(BIN)/python -m pip install --quiet --disable-pip-version-check -r requirements.txt
 	$(BIN)/python -m pip install --quiet --disable-pip-version-check --no-deps --no-build-isolation -e .
 	touch $(STAMP)
 
@@ -60,10 +65,14 @@ book: notebooks
 	$(JUPYTER_BOOK)
 	@echo "The book is at _build/html/index.html"
 
-# The browser and JupyterLab checks wait on pages more than they compute: they run side by side (their output kept
-# apart), after the build the browser check reads; Chromium is installed once before them.
-test: lint unit nbval bookcheck chromium
-	$(MAKE) --no-print-directory -j2 --output-sync=target browser labcheck
+# In three steps, each a parallel make where its parts are independent (each part's output printed whole when it
+# ends): the environment beside Chromium; lint and the strict build (the build reads the stored notebooks, not
+# nbval's run); then the library tests, nbval, the book in a browser and the chapters in JupyterLab side by side:
+# the last two wait on pages more than they compute, and the first two leave a core idle near their ends.
+test:
+	$(MAKE) --no-print-directory -j2 --output-sync=target $(PROFILE) chromium
+	$(MAKE) --no-print-directory lint bookcheck
+	$(MAKE) --no-print-directory -j4 --output-sync=target unit nbval browser labcheck
 
 lint: $(STAMP)
 	$(BIN)/ruff check railride tests benchmarks tools book
@@ -93,9 +102,14 @@ bookcheck: $(STAMP) $(PROFILE)
 	rm -rf _build
 	$(JUPYTER_BOOK)
 
-# Opens every page of the built book in headless Chromium (tests/test_browser.py); screenshots in _build/screenshots.
+# Opens every page of the built book in headless Chromium (tests/test_browser.py); screenshots of each chapter's
+# first screen in _build/screenshots.
 browser: $(STAMP) $(PROFILE) chromium
 	$(BIN)/python -m pytest tests/test_browser.py -p no:cacheprovider
+
+# Every chapter photographed whole (the browser check takes only the first screen): for a person to look at.
+screenshots: $(STAMP) $(PROFILE) chromium
+	RAILRIDE_SCREENSHOTS=full $(BIN)/python -m pytest tests/test_browser.py -p no:cacheprovider -k screenshots
 
 # Two chapters opened, run and saved in JupyterLab (jupyterlab-myst) in headless Chromium (tests/test_lab.py): their
 # figures show, no MyST is left raw, and git status stays clean; screenshots in _build/screenshots.

@@ -25,7 +25,6 @@ from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from scipy.signal import find_peaks
 
 from railride._checks import positive_array, positive_scalar, real_array, scalar
 from railride.geometric import FilterFamily
@@ -43,6 +42,14 @@ __all__ = [
     "dominant_band",
     "band_peak",
 ]
+
+
+def _find_peaks(x: NDArray[np.float64], **kwargs):
+    """:func:`scipy.signal.find_peaks`, imported on first use: ``import railride`` need not pay the second that
+    importing scipy.signal takes (every CLI call and every notebook kernel would)."""
+    from scipy.signal import find_peaks
+
+    return find_peaks(x, **kwargs)
 
 
 @dataclass(frozen=True)
@@ -186,7 +193,7 @@ def local_minima(x: ArrayLike, y: ArrayLike, *, min_prominence: float = 0.0, log
     if not np.isfinite(prom) or prom < 0:
         raise ValueError(f"min_prominence must be finite and >= 0, got {min_prominence!r}")
     scale = np.log10(ya) if log else ya
-    idx, props = find_peaks(-scale, prominence=(prom, None))
+    idx, props = _find_peaks(-scale, prominence=(prom, None))
     if prom == 0:
         keep = props["prominences"] > 0
         idx, proms = idx[keep], props["prominences"][keep]
@@ -321,7 +328,7 @@ def dip_between_peaks(x: ArrayLike, y: ArrayLike, lo: float, hi: float) -> PeakD
         raise ValueError(f"the window must have lo < hi, got ({lo!r}, {hi!r})")
     inside = (xa > lo) & (xa < hi)
     xw, yw = xa[inside], ya[inside]
-    peaks, _ = find_peaks(yw)
+    peaks, _ = _find_peaks(yw)
     if peaks.size < 2:
         return None
     two = np.sort(peaks[np.argsort(yw[peaks])[-2:]])
@@ -618,7 +625,7 @@ def band_peak(f_hz: ArrayLike, psd: ArrayLike, lo_hz: float, hi_hz: float, *, mi
     flat = p.reshape(-1, f.size)
     out = np.zeros(flat.shape[0])
     for i, y in enumerate(flat):
-        idx, _ = find_peaks(np.log10(y), prominence=(prom, None) if prom > 0 else None)
+        idx, _ = _find_peaks(np.log10(y), prominence=(prom, None) if prom > 0 else None)
         idx = idx[inside[idx]]
         if idx.size:
             out[i] = float(y[idx].max())

@@ -8,12 +8,12 @@ numerically here (``beta L ≈ 4.7300``), never typed in.
 
 from __future__ import annotations
 
+import math
 from functools import cache
 from typing import Protocol
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from scipy.optimize import brentq
 
 from railride._checks import frequency_scalar, real_array, whole_number
 
@@ -61,8 +61,11 @@ def first_free_free_root() -> float:
     """First non-zero root ``beta L`` of ``cos(x) cosh(x) = 1`` (eq. 9).
 
     Solved as ``cos(x) - 1/cosh(x) = 0`` (the same roots, better scaled) by
-    Brent's method on the bracket ``[3π/2, 2π]``, where the function changes sign.
-    The result is cached.
+    Newton's method from ``3π/2``, the lower end of the bracket ``[3π/2, 2π]``
+    where the function changes sign, until a step is below the float spacing
+    (the same value as :func:`scipy.optimize.brentq` on that bracket, to the last
+    bit, without importing scipy.optimize with ``import railride``). The result
+    is cached.
 
     Returns
     -------
@@ -76,7 +79,13 @@ def first_free_free_root() -> float:
     >>> round(bl, 4), bool(abs(np.cos(bl) * np.cosh(bl) - 1) < 1e-10)
     (4.73, True)
     """
-    return float(brentq(lambda x: np.cos(x) - 1.0 / np.cosh(x), 1.5 * np.pi, 2.0 * np.pi, xtol=1e-14))
+    x = 1.5 * math.pi
+    for _ in range(50):
+        step = (math.cos(x) - 1.0 / math.cosh(x)) / (-math.sin(x) + math.tanh(x) / math.cosh(x))
+        x -= step
+        if abs(step) <= 4 * math.ulp(x):  # (five steps: the function is rising and convex on the bracket)
+            break
+    return x
 
 
 _BEAM_ATTRIBUTES = ("carbody_length", "mass_per_length", "bending_stiffness")

@@ -13,7 +13,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from scipy.stats import norm
+from scipy.special import ndtri
 
 from railride import _checks
 from railride._checks import band, positive_scalar
@@ -400,7 +400,7 @@ def index_on_grid(
 
 
 def _result(speeds: NDArray[np.float64], track: str, mean_square: NDArray[np.float64]) -> ComfortIndex:
-    n_mv = 6 * norm.ppf(0.95) * np.sqrt(mean_square)
+    n_mv = 6 * ndtri(0.95) * np.sqrt(mean_square)  # ndtri: the normal quantile, scipy.stats.norm.ppf
     values = {k: (float(n_mv[..., i]) if n_mv.ndim == 1 else n_mv[..., i]) for i, k in enumerate(POINTS)}
     return ComfortIndex(speed_kmh=float(speeds) if speeds.ndim == 0 else speeds, track=track, **values)
 

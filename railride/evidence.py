@@ -70,7 +70,6 @@ from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from scipy.stats import binom
 
 from railride import _checks
 from railride._checks import KMH, positive_array, positive_scalar, real_array, scalar, show, whole_number
@@ -413,6 +412,8 @@ def uniform_null_p(
         raise ValueError("minima_kmh must hold at least one minimum")
     k = match_count(x, velocities_kmh, window_kmh)
     rate = chance_rate(velocities_kmh, window_kmh, (lo, hi))
+    from scipy.stats import binom  # scipy.stats takes a second to import: only where it is used
+
     return float(binom.sf(k - 1, x.size, rate))
 
 

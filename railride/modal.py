@@ -7,7 +7,6 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 from scipy.linalg import eig
-from scipy.optimize import linear_sum_assignment
 
 from railride import _checks
 from railride.model import system_matrices
@@ -147,6 +146,8 @@ def modes(vehicle: Vehicle) -> tuple[Mode, ...]:
     for kind in range(len(_KINDS)):
         share[:, kind] = energy[:, _DOF_KIND == kind].sum(axis=1)
     share /= share.sum(axis=1, keepdims=True)
+    from scipy.optimize import linear_sum_assignment  # slow to import: only where it is used
+
     rows, cols = linear_sum_assignment(-share[:, list(_SLOTS)])
     result = []
     pairs: dict[str, list[tuple[float, float, float, NDArray[np.complex128], float]]] = {}

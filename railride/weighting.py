@@ -15,12 +15,15 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from scipy import signal
 
 from railride._checks import band, frequency, positive_scalar, show
+
+if TYPE_CHECKING:  # scipy.signal is imported where a TransferFunction is built: it takes a second to import
+    from scipy import signal
 
 __all__ = [
     "HALF_POWER",
@@ -187,9 +190,7 @@ def weighting_wa(c: WeightingConstants = EN12299_WB) -> signal.TransferFunction:
     >>> len(wa.poles)
     4
     """
-    num = np.array([(2 * np.pi * c.f2) ** 2, 0.0, 0.0])
-    den = np.polymul(second_order_factor(c.f1, c.q1), second_order_factor(c.f2, c.lowpass_q))
-    return signal.TransferFunction(num, den)
+    return _transfer_function(*_wa_coefficients(c))
 
 
 def weighting_wb(c: WeightingConstants = EN12299_WB) -> signal.TransferFunction:
@@ -209,10 +210,7 @@ def weighting_wb(c: WeightingConstants = EN12299_WB) -> signal.TransferFunction:
     >>> round(float(weighting_gain(1e-4, "b")), 6)
     0.4
     """
-    gain = 2 * np.pi * c.k * c.f4**2 * c.f6**2 / (c.f3 * c.f5**2)
-    num = gain * np.polymul([1.0, 2 * np.pi * c.f3], second_order_factor(c.f5, c.q3))
-    den = np.polymul(second_order_factor(c.f4, c.q2), second_order_factor(c.f6, c.q4))
-    return signal.TransferFunction(num, den)
+    return _transfer_function(*_wb_coefficients(c))
 
 
 def weighting_wab(c: WeightingConstants = EN12299_WB) -> signal.TransferFunction:
@@ -232,8 +230,35 @@ def weighting_wab(c: WeightingConstants = EN12299_WB) -> signal.TransferFunction
     >>> len(weighting_wab().poles)
     8
     """
-    wa, wb = weighting_wa(c), weighting_wb(c)
-    return signal.TransferFunction(np.polymul(wa.num, wb.num), np.polymul(wa.den, wb.den))
+    return _transfer_function(*_wab_coefficients(c))
+
+
+Coefficients = tuple[NDArray[np.float64], NDArray[np.float64]]
+
+
+def _wa_coefficients(c: WeightingConstants) -> Coefficients:
+    """``(num, den)`` of ``W_a`` in descending powers of ``s``, ``den`` monic (eq. 20)."""
+    num = np.array([(2 * np.pi * c.f2) ** 2, 0.0, 0.0])
+    return num, np.polymul(second_order_factor(c.f1, c.q1), second_order_factor(c.f2, c.lowpass_q))
+
+
+def _wb_coefficients(c: WeightingConstants) -> Coefficients:
+    """``(num, den)`` of ``W_b``, ``den`` monic (eq. 21)."""
+    gain = 2 * np.pi * c.k * c.f4**2 * c.f6**2 / (c.f3 * c.f5**2)
+    num = gain * np.polymul([1.0, 2 * np.pi * c.f3], second_order_factor(c.f5, c.q3))
+    return num, np.polymul(second_order_factor(c.f4, c.q2), second_order_factor(c.f6, c.q4))
+
+
+def _wab_coefficients(c: WeightingConstants) -> Coefficients:
+    """``(num, den)`` of ``W_ab = W_a · W_b`` (eq. 19)."""
+    (na, da), (nb, db) = _wa_coefficients(c), _wb_coefficients(c)
+    return np.polymul(na, nb), np.polymul(da, db)
+
+
+def _transfer_function(num: NDArray[np.float64], den: NDArray[np.float64]) -> signal.TransferFunction:
+    from scipy import signal
+
+    return signal.TransferFunction(num, den)
 
 
 def weighting_gain(f_hz: ArrayLike, which: str = "ab", c: WeightingConstants = EN12299_WB) -> NDArray[np.float64]:
@@ -265,7 +290,7 @@ def weighting_gain(f_hz: ArrayLike, which: str = "ab", c: WeightingConstants = E
     >>> round(float(weighting_gain(100.0, "a", PAPER_LITERAL_WB)), 3)  # a low-pass has gain Q at its corner
     0.63
     """
-    filters = {"a": weighting_wa, "b": weighting_wb, "ab": weighting_wab}
+    filters = {"a": _wa_coefficients, "b": _wb_coefficients, "ab": _wab_coefficients}
     if not isinstance(which, str):
         raise TypeError(f"which must be a string, one of 'a', 'b', 'ab', got {type(which).__name__} {show(which)}")
     if which not in filters:
@@ -273,9 +298,9 @@ def weighting_gain(f_hz: ArrayLike, which: str = "ab", c: WeightingConstants = E
     if not isinstance(c, WeightingConstants):
         raise TypeError(f"c must be a WeightingConstants, got {type(c).__name__}")
     f = frequency("f_hz", f_hz)
-    tf = filters[which](c)
-    _, h = signal.freqs(tf.num, tf.den, worN=2 * np.pi * np.atleast_1d(f))
-    return np.abs(h).reshape(f.shape)
+    num, den = filters[which](c)
+    s = 1j * (2 * np.pi * np.atleast_1d(f))  # H(s) on the imaginary axis, as scipy.signal.freqs evaluates it
+    return np.abs(np.polyval(num, s) / np.polyval(den, s)).reshape(f.shape)
 
 
 @dataclass(frozen=True)

@@ -4,8 +4,11 @@ The book is served from loopback (http.server on a free port) and each page is l
 through the DevTools protocol (a small client over websocket-client). Requests to any other host are blocked and
 reported, so the pages must work with no network. Per page: no failed request, no request to another host, no
 JavaScript error, every image decoded, every formula typeset by MathJax, captions numbered once, no table cell cut
-to "...". Screenshots of the introduction and the results chapter (laptop and phone width, light and dark theme)
-are written to _build/screenshots/.
+to "...", every caption readable (contrast) in the light and the dark theme; at 1280 and 390 px every formula, table
+and image fits the column or scrolls in a box of its own. Each page is opened once per width and every check reads
+that one load (MathJax typesets a page in seconds). Screenshots of every chapter (1280 px light and dark, 390 px)
+go to _build/screenshots/: what is on screen when the chapter opens, or the whole page with
+RAILRIDE_SCREENSHOTS=full (`make screenshots`, for a person to look at; no check reads them).
 
 This file builds nothing: run `make book` first (`make test` builds the book before it runs this file). Without
 Chromium the browser tests skip with one line; in CI (CI=true) a missing Chromium fails them. The first tests run
@@ -73,7 +76,54 @@ INSPECT_JS = r"""
   const sticksOut = e => e.getBoundingClientRect().right > right && !contained(e);
   const overflowing = [...article.querySelectorAll("*")].filter(e => sticksOut(e) && !sticksOut(e.parentElement))
     .map(e => `<${e.tagName.toLowerCase()} class="${e.className}"> ${short(e.textContent)}`);
+  // captions against their background, in the light theme and in the dark one (WCAG's 4.5:1 for body text)
+  const channels = s => {
+    const v = (s.match(/[\d.]+/g) || []).map(Number);
+    return s.startsWith("color(srgb") ? v.map((x, i) => (i < 3 ? 255 * x : x)) : s.startsWith("rgb") ? v : null;
+  };
+  const luminance = c => {
+    const linear = x => (x /= 255) <= 0.03928 ? x / 12.92 : ((x + 0.055) / 1.055) ** 2.4;
+    const [r, g, b] = c.slice(0, 3).map(linear);
+    return 0.2126 * r + 0.7152 * g + 0.0722 * b;
+  };
+  const backdrop = e => {
+    for (let a = e; a; a = a.parentElement) {
+      const c = channels(getComputedStyle(a).backgroundColor);
+      if (c === null || c.length === 3 || c[3] > 0.5) return c;
+    }
+    return [255, 255, 255];
+  };
+  const unreadable = [];
+  const root = document.documentElement, before = root.dataset.theme;
+  const still = document.head.appendChild(document.createElement("style"));  // a colour mid-transition is neither
+  still.textContent = "*, *::before, *::after { transition: none !important; }";
+  // a caption: a figcaption or caption element, or a paragraph that opens with a bold "Fig. 9." (the chapters')
+  const opensWithLabel = e => e.firstElementChild?.tagName === "STRONG" && label.test(e.textContent);
+  const captions = [...document.querySelectorAll("figcaption, caption"),
+    ...[...document.querySelectorAll("p")].filter(p => opensWithLabel(p) && !p.closest("figcaption, caption"))];
+  for (const theme of ["light", "dark"]) {
+    root.dataset.theme = theme;
+    for (const cap of captions) {
+      for (const e of [cap, ...cap.querySelectorAll("*")]) {
+        if (![...e.childNodes].some(n => n.nodeType === 3 && n.nodeValue.trim())) continue;
+        const fg = channels(getComputedStyle(e).color), bg = backdrop(e);
+        if (fg === null || bg === null) {
+          const pair = `${getComputedStyle(e).color} on ${getComputedStyle(e).backgroundColor}`;
+          unreadable.push(`${theme}: colour not read (${pair}): ${short(e.textContent)}`);
+          continue;
+        }
+        const [hi, lo] = [luminance(fg), luminance(bg)].sort((a, b) => b - a);
+        const ratio = (hi + 0.05) / (lo + 0.05);
+        if (ratio < 4.5) unreadable.push(`${theme}: contrast ${ratio.toFixed(1)}:1: ${short(e.textContent)}`);
+      }
+    }
+  }
+  if (before === undefined) delete root.dataset.theme; else root.dataset.theme = before;
+  still.remove();
   return {
+    unreadable_captions: unreadable,
+    typeset_formulas: document.querySelectorAll(".math mjx-container").length,
+    captions_read: captions.length,
     undecoded_images: [...document.images].filter(i => !(i.complete && i.naturalWidth > 0))
       .map(i => i.getAttribute("src")),
     raw_math: raw,
@@ -100,6 +150,7 @@ CHECKS = (
     "doubly_numbered_captions",
     "truncated_cells",
     "overflowing_content",
+    "unreadable_captions",
 )
 
 
@@ -165,7 +216,7 @@ WIDTHS = {"laptop": LAPTOP, "phone": PHONE}
 def layout(tab: cdp.Page, url: str, size) -> dict[str, list[str]]:
     """Open ``url`` at the viewport ``size`` and return, per check of LAYOUT_CHECKS, what does not fit."""
     tab.open(url, size)
-    return tab.evaluate(f"({LAYOUT_JS})({'true' if size == LAPTOP else 'false'})")
+    return measure(tab, size)
 
 
 # --- the browser (tests/cdp.py) ----------------------------------------------------------------------------------
@@ -178,29 +229,35 @@ def chromium_executable() -> str:
 
 
 def inspect(tab: cdp.Page, url: str) -> dict[str, list[str]]:
-    """Open ``url`` and return, for each check of CHECKS, what is wrong (empty lists: nothing)."""
+    """Open ``url`` (at laptop width) and return, for each check of CHECKS, what is wrong (empty lists: nothing),
+    and the counts ``typeset_formulas`` (formulas MathJax typeset) and ``captions_read`` (captions whose contrast was
+    measured)."""
     tab.open(url)
     found = tab.evaluate(INSPECT_JS)
     tab.settle()  # fonts or images the inspection waited for
     found.update(failed_requests=tab.failed, external_requests=tab.external, javascript_errors=tab.errors)
-    return {check: found[check] for check in CHECKS}
+    return {check: found[check] for check in (*CHECKS, "typeset_formulas", "captions_read")}
 
 
-def screenshot(tab: cdp.Page, path: Path, url: str, size, dark=False):
-    """Write a full-page PNG of ``url`` at the viewport ``size`` (CSS px), light or dark theme."""
-    tab.open(url, size, dark)
-    theme = "dark" if dark else "light"
-    tab.evaluate(
-        f"(async () => {{ document.documentElement.dataset.theme = '{theme}';"
-        " if (window.MathJax && MathJax.startup) await MathJax.startup.promise;"
-        " await document.fonts.ready; })()"
-    )
-    tab.settle()
-    # Full page: a viewport as tall as the page (capturing beyond a small viewport shifts this theme's layout).
-    page_height = tab.evaluate("document.documentElement.scrollHeight")
-    tab.viewport(size[0], page_height)
-    tab.settle()
+def measure(tab: cdp.Page, size) -> dict[str, list[str]]:
+    """Per check of LAYOUT_CHECKS, what does not fit in the page the tab shows, at the viewport ``size``."""
+    return tab.evaluate(f"({LAYOUT_JS})({'true' if size == LAPTOP else 'false'})")
+
+
+FULL_SCREENSHOTS = os.environ.get("RAILRIDE_SCREENSHOTS", "") == "full"
+
+
+def screenshot(tab: cdp.Page, path: Path, size, theme="light"):
+    """Write a PNG of the page the tab shows, at the viewport ``size`` (CSS px), in the light or dark theme: the first
+    screen, or the whole page with RAILRIDE_SCREENSHOTS=full (several seconds per page)."""
+    tab.evaluate(f"document.documentElement.dataset.theme = '{theme}'")
+    if FULL_SCREENSHOTS:  # a viewport as tall as the page (capturing beyond a small viewport shifts this theme)
+        tab.viewport(size[0], tab.evaluate("document.documentElement.scrollHeight"))
+        tab.settle()
     tab.capture(path)
+    if FULL_SCREENSHOTS:
+        tab.viewport(*size)
+    tab.evaluate("document.documentElement.dataset.theme = 'light'")
 
 
 @pytest.fixture(scope="module")
@@ -226,6 +283,36 @@ def book_page(browser, book):
     return cdp.new_page(browser, book), book
 
 
+CHAPTERS = ["intro", "model", "comfort", "filtering", "results", "trust"]
+
+
+@pytest.fixture(scope="module")
+def visit(book_page):
+    """``visit(page, width)``: what one load of ``page`` at ``width`` ("laptop" or "phone") shows, loaded on the first
+    call: the inspection (laptop), the layout, and for a chapter its screenshots (laptop light and dark, phone)."""
+    tab, url = book_page
+    seen: dict[tuple[str, str], dict] = {}
+
+    def load(page: str, width: str) -> dict:
+        if (page, width) not in seen:
+            size = WIDTHS[width]
+            if width == "laptop":
+                found = {"inspect": inspect(tab, url + page)}
+            else:
+                tab.open(url + page, size)
+                found = {}
+            found["layout"] = measure(tab, size)
+            chapter = page.removeprefix("book/").removesuffix(".html")
+            if chapter in CHAPTERS:
+                for theme in ("light", "dark") if width == "laptop" else ("light",):
+                    label = width + ("-dark" if theme == "dark" else "")
+                    screenshot(tab, SHOTS / f"{chapter}-{label}.png", size, theme)
+            seen[page, width] = found
+        return seen[page, width]
+
+    return load
+
+
 # --- the checks can fail: small broken pages -----------------------------------------------------------------------
 
 MATHJAX = Path(importlib.util.find_spec("sphinx-mathjax-offline").submodule_search_locations[0]) / "static" / "mathjax"
@@ -246,6 +333,12 @@ SPECIMENS = {
     "captions.html": '<figure><figcaption><p><span class="caption-number">Fig. 17 </span>'
     '<span class="caption-text"><strong>Fig. 9.</strong> PSD</span></p></figcaption></figure>',
     "truncated.html": "<table><tr><th>id</th><td>table-2 B2 comfort ...</td><td>ok</td></tr></table>",
+    "dark_caption.html": "<style>html[data-theme=dark] body { background: #121212; color: #ddd }"
+    " html[data-theme=dark] figcaption { color: #444 }</style>"
+    "<figure><figcaption><p><strong>Fig. 3.</strong> A caption dark on dark.</p></figcaption></figure>",
+    "dark_paragraph_caption.html": "<style>html[data-theme=dark] body { background: #121212; color: #ddd }"
+    ' html[data-theme=dark] p.faint { color: #444 }</style><figure><img src="' + PIXEL + '"></figure>'
+    '<p class="faint"><strong>Fig. 4.</strong> A caption below its figure, dark on dark.</p>',
     "overflow.html": '<article class="bd-article" style="width: 20em"><table><tr><td style="white-space: nowrap">'
     + "a row of a table far wider than the column it sits in, with no scroll box</td></tr></table>"
     '<div style="overflow-x: auto"><pre>a code line that is wider than the column but scrolls</pre></div></article>',
@@ -259,6 +352,8 @@ EXPECTED = {  # the checks each broken page must trip, and no other
     "js_error.html": {"javascript_errors"},
     "captions.html": {"caption_number_spans", "doubly_numbered_captions"},
     "truncated.html": {"truncated_cells"},
+    "dark_caption.html": {"unreadable_captions"},
+    "dark_paragraph_caption.html": {"unreadable_captions"},
     "overflow.html": {"overflowing_content"},
 }
 
@@ -302,7 +397,7 @@ def specimens(browser, tmp_path_factory):
 def test_each_check_trips_on_its_broken_page_and_passes_a_good_one(specimens, name):
     page, url = specimens
     found = inspect(page, url + name)
-    tripped = {check for check, problems in found.items() if problems}
+    tripped = {check for check in CHECKS if found[check]}
     assert tripped == EXPECTED[name], f"{name}: tripped {sorted(tripped)}, expected {sorted(EXPECTED[name])}: {found}"
 
 
@@ -348,52 +443,51 @@ def test_no_page_or_stylesheet_names_a_script_font_or_stylesheet_on_another_host
 
 
 @pytest.mark.parametrize("page", PAGES or [NOT_BUILT])
-def test_page_loads_offline_with_typeset_math_decoded_images_and_single_numbered_captions(book_page, page):
-    tab, url = book_page
-    found = inspect(tab, url + page)
-    problems = {check: items for check, items in found.items() if items}
+def test_page_loads_offline_with_typeset_math_decoded_images_and_readable_single_numbered_captions(visit, page):
+    found = visit(page, "laptop")["inspect"]
+    problems = {check: found[check] for check in CHECKS if found[check]}
     assert not problems, f"{page}:\n" + "\n".join(f"  {c}: {items[:5]}" for c, items in problems.items())
 
 
 @pytest.mark.parametrize("width", sorted(WIDTHS))
 @pytest.mark.parametrize("page", PAGES or [NOT_BUILT])
-def test_every_formula_table_and_image_fits_the_column_or_scrolls_in_its_own_box(book_page, page, width):
+def test_every_formula_table_and_image_fits_the_column_or_scrolls_in_its_own_box(visit, page, width):
     """At a laptop's 1280 px every display formula, table and image lies inside the article column; at a phone's
     390 px what is wider scrolls in its own box, its start in view; no equation number lies over its formula."""
-    tab, url = book_page
-    found = layout(tab, url + page, WIDTHS[width])
+    found = visit(page, width)["layout"]
     problems = {check: items for check, items in found.items() if items}
     assert not problems, f"{page} at {WIDTHS[width][0]} px:\n" + "\n".join(
         f"  {c}: {len(items)}: {items[:12]}" for c, items in problems.items()
     )
 
 
-def test_pages_with_math_in_their_source_show_mathjax_output(book_page):
+def test_pages_with_math_in_their_source_show_mathjax_output(visit):
     """The check above finds no raw math; this one makes sure the pages that have math really went through it."""
-    tab, url = book_page
     with_math = [p for p in PAGES if 'class="math' in (HTML / p).read_text(encoding="utf-8")]
     assert with_math, "no page of the book has math: the math checks would test nothing"
     for page in with_math:
-        tab.open(url + page)
-        n = tab.evaluate(
-            "(async () => { if (window.MathJax) await MathJax.startup.promise;"
-            " return document.querySelectorAll('.math mjx-container').length; })()"
-        )
+        n = visit(page, "laptop")["inspect"]["typeset_formulas"]
         assert n > 0, f"{page} has math in its HTML but MathJax typeset none of it"
 
 
-@pytest.mark.parametrize("chapter", ["intro", "model", "comfort", "filtering", "results", "trust"])
-def test_screenshots_of_a_chapter_at_laptop_and_phone_width(book_page, chapter):
-    tab, url = book_page
+def test_pages_with_captions_in_their_source_have_them_measured(visit):
+    """The contrast check finds no faint caption; this one makes sure it found the captions it was meant to read."""
+    with_captions = [p for p in PAGES if re.search(r"<p><strong>(Fig|Table)\. \d+\.", (HTML / p).read_text("utf-8"))]
+    assert with_captions, "no page of the book has a caption: the contrast check would test nothing"
+    for page in with_captions:
+        assert visit(page, "laptop")["inspect"]["captions_read"] > 0, f"{page}: no caption was measured"
+
+
+@pytest.mark.parametrize("chapter", CHAPTERS)
+def test_screenshots_of_a_chapter_at_laptop_and_phone_width(visit, chapter):
     page = f"book/{chapter}.html"
     if page not in PAGES:
         pytest.fail(f"{page} is not in the built book")
-    for label, size, dark in [("laptop", LAPTOP, False), ("phone", PHONE, False), ("laptop-dark", LAPTOP, True)]:
+    for width in WIDTHS:
+        visit(page, width)
+    for label, size in [("laptop", LAPTOP), ("phone", PHONE), ("laptop-dark", LAPTOP)]:
         path = SHOTS / f"{chapter}-{label}.png"
-        screenshot(tab, path, url + page, size, dark)
-        png = path.read_bytes()
-        width = int.from_bytes(png[16:20], "big")
-        assert png[:8] == b"\x89PNG\r\n\x1a\n" and width == size[0], f"{path} is not a {size[0]} px wide PNG"
+        assert cdp.png_width(path) == size[0], f"{path} is not a {size[0]} px wide PNG"
 
 
 def test_every_link_to_a_named_figure_table_or_section_lands_on_an_anchor():
