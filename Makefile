@@ -66,12 +66,12 @@ book: notebooks
 	@echo "The book is at _build/html/index.html"
 
 # In three steps, each a parallel make where its parts are independent (each part's output printed whole when it
-# ends): the environment beside Chromium; lint and the strict build (the build reads the stored notebooks, not
-# nbval's run); then the library tests, nbval, the book in a browser and the chapters in JupyterLab side by side:
-# the last two wait on pages more than they compute, and the first two leave a core idle near their ends.
+# ends): the environment beside Chromium; lint; then the library tests, nbval, the strict build followed by the book
+# in a browser (the build reads the stored notebooks, not nbval's run), and the chapters in JupyterLab, side by side:
+# the browser checks wait on pages more than they compute, and the others leave a core idle near their ends.
 test:
 	$(MAKE) --no-print-directory -j2 --output-sync=target $(PROFILE) chromium
-	$(MAKE) --no-print-directory lint bookcheck
+	$(MAKE) --no-print-directory lint
 	$(MAKE) --no-print-directory -j4 --output-sync=target unit nbval browser labcheck
 
 lint: $(STAMP)
@@ -97,19 +97,22 @@ nbval: $(STAMP) $(PROFILE)
 	$(KERNELS) $(SECOND) $(BIN)/python -m pytest -n $(JOBS) --dist loadfile -p no:cacheprovider \
 	  --nbval book --nbval-sanitize-with book/sanitize.cfg $(DOCTESTS)
 
-# The strict build of the stored notebooks nbval has just checked (no execution).
+# The strict build of the stored notebooks nbval checks (no execution), from nothing (the screenshots are kept).
 bookcheck: $(STAMP) $(PROFILE)
-	rm -rf _build
+	rm -rf _build/html _build/.doctrees _build/jupyter_execute
 	$(JUPYTER_BOOK)
 
-# Opens every page of the built book in headless Chromium (tests/test_browser.py); screenshots of each chapter's
-# first screen in _build/screenshots.
-browser: $(STAMP) $(PROFILE) chromium
+# Builds the book (bookcheck), then opens every page in headless Chromium (tests/test_browser.py); screenshots of each
+# chapter's first screen in _build/screenshots.
+browser: bookcheck chromium
 	$(BIN)/python -m pytest tests/test_browser.py -p no:cacheprovider
 
-# Every chapter photographed whole (the browser check takes only the first screen): for a person to look at.
-screenshots: $(STAMP) $(PROFILE) chromium
+# Every chapter photographed whole, in the book and in JupyterLab (the checks take only the first screen): for a
+# person to look at, in _build/screenshots.
+screenshots: bookcheck chromium
 	RAILRIDE_SCREENSHOTS=full $(BIN)/python -m pytest tests/test_browser.py -p no:cacheprovider -k screenshots
+	RAILRIDE_SCREENSHOTS=full $(KERNELS) $(BIN)/python -m pytest tests/test_lab.py -p no:cacheprovider \
+	  -k "shows_its_figures or trips_on_its_broken_sample"
 
 # Two chapters opened, run and saved in JupyterLab (jupyterlab-myst) in headless Chromium (tests/test_lab.py): their
 # figures show, no MyST is left raw, and git status stays clean; screenshots in _build/screenshots.

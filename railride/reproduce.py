@@ -67,6 +67,9 @@ def _writers(vehicle: Vehicle) -> list[Callable[[Path], list[Path]]]:
     from railride.figures.model import table1_columns
     from railride.plotting import house_style
 
+    # the figures' data and the claims' verdicts from one Evidence: a claim about a figure reuses its data
+    evidence = claims.Evidence(vehicle)
+
     def figure(key: str) -> Callable[[Path], list[Path]]:
         item = PAPER_FIGURES[key]
 
@@ -75,7 +78,7 @@ def _writers(vehicle: Vehicle) -> list[Callable[[Path], list[Path]]]:
             # not inside a backend that may hide it
             png, pdf = io.BytesIO(), io.BytesIO()
             with house_style():
-                data = item.data(vehicle)
+                data = evidence.compute(item.data)
                 fig = item.plot(data)
                 fig.savefig(png, format="png", dpi=150, metadata={"Software": None})
                 fig.savefig(pdf, format="pdf", metadata={"CreationDate": None, "Producer": None, "Creator": None})
@@ -101,7 +104,7 @@ def _writers(vehicle: Vehicle) -> list[Callable[[Path], list[Path]]]:
     return [figure(key) for key in PAPER_FIGURES] + [
         table("table01", lambda: table1_columns(vehicle)),
         table("table02", table2_columns),
-        table("claims", lambda: claims.columns(claims.evaluate(vehicle))),
+        table("claims", lambda: claims.columns(claims.evaluate(evidence))),
     ]
 
 

@@ -44,6 +44,9 @@ CHROMIUM_FLAGS = [
 ]
 LAPTOP = (1280, 800)  # the laptop width of issue 14
 PHONE = (390, 844)
+# Screenshots are for a person to look at (no check reads them): by default what is on screen when a page opens,
+# cheap; RAILRIDE_SCREENSHOTS=full (`make screenshots`) photographs whole pages, seconds each.
+FULL_SCREENSHOTS = os.environ.get("RAILRIDE_SCREENSHOTS", "") == "full"
 TIMEOUT = 30.0  # s, for one page to load and typeset; a guard against a hang, not a performance claim
 CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
 NO_CHROMIUM = "Chromium not found (Debian: apt-get install chromium)"

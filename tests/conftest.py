@@ -71,6 +71,23 @@ def paper_vehicle() -> rr.Vehicle:
 
 
 @pytest.fixture(scope="session")
+def paper_evidence(paper_vehicle):
+    """A ``claims.Evidence`` for Table 1 shared by every test of a worker: each figure's data and each claim's
+    computation is done once per session, whichever test asks first (tests read it, none changes it)."""
+    from railride import claims
+
+    return claims.Evidence(paper_vehicle)
+
+
+@pytest.fixture(scope="session")
+def paper_claim_verdicts(paper_evidence) -> list:
+    """``claims.evaluate`` for Table 1: every claim's verdict, in the registry's order (from :func:`paper_evidence`)."""
+    from railride import claims
+
+    return claims.evaluate(paper_evidence)
+
+
+@pytest.fixture(scope="session")
 def paper_transfer(paper_vehicle) -> rr.PointTransfer:
     """Table 1 solved on the default comfort grid (solved once per session)."""
     return rr.point_transfer(paper_vehicle, rr.comfort_grid())

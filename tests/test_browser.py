@@ -244,18 +244,15 @@ def measure(tab: cdp.Page, size) -> dict[str, list[str]]:
     return tab.evaluate(f"({LAYOUT_JS})({'true' if size == LAPTOP else 'false'})")
 
 
-FULL_SCREENSHOTS = os.environ.get("RAILRIDE_SCREENSHOTS", "") == "full"
-
-
 def screenshot(tab: cdp.Page, path: Path, size, theme="light"):
     """Write a PNG of the page the tab shows, at the viewport ``size`` (CSS px), in the light or dark theme: the first
     screen, or the whole page with RAILRIDE_SCREENSHOTS=full (several seconds per page)."""
     tab.evaluate(f"document.documentElement.dataset.theme = '{theme}'")
-    if FULL_SCREENSHOTS:  # a viewport as tall as the page (capturing beyond a small viewport shifts this theme)
+    if cdp.FULL_SCREENSHOTS:  # a viewport as tall as the page (capturing beyond a small viewport shifts this theme)
         tab.viewport(size[0], tab.evaluate("document.documentElement.scrollHeight"))
         tab.settle()
     tab.capture(path)
-    if FULL_SCREENSHOTS:
+    if cdp.FULL_SCREENSHOTS:
         tab.viewport(*size)
     tab.evaluate("document.documentElement.dataset.theme = 'light'")
 

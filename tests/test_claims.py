@@ -23,8 +23,8 @@ KMH = 3.6
 
 
 @pytest.fixture(scope="module")
-def paper_verdicts():
-    return {v.claim.id: v for v in claims.evaluate(rr.PAPER_VEHICLE)}
+def paper_verdicts(paper_claim_verdicts):
+    return {v.claim.id: v for v in paper_claim_verdicts}
 
 
 @pytest.fixture(scope="module")
@@ -229,6 +229,24 @@ def test_the_evidence_computes_each_thing_once_and_the_verdicts_do_not_depend_on
     claims.evaluate(ev)
     assert len(ev._memo) == calls  # nothing recomputed
     assert [v.text for v in claims.evaluate(rr.PAPER_VEHICLE)] == shared
+
+
+def test_a_call_with_its_defaults_spelt_out_shares_the_computation_of_the_bare_call():
+    ev = Evidence(rr.PAPER_VEHICLE)
+    bare = ev.compute(rr.comfort_index, 250.0)
+    assert ev.compute(rr.comfort_index, 250.0, "low") is bare
+    assert ev.compute(rr.comfort_index, speed_kmh=250.0, track="low") is bare
+    assert ev.compute(rr.comfort_index, 250.0, "high") is not bare  # another value: another computation
+    assert len(ev._memo) == 2
+
+
+def test_a_call_whose_defaults_are_not_hashable_is_remembered_as_given():
+    def data(vehicle, *, speeds_kmh=[50.0, 100.0]):  # noqa: B006 (the unhashable default is the point)
+        return [vehicle.carbody_mass * v for v in speeds_kmh]
+
+    ev = Evidence(rr.PAPER_VEHICLE)
+    assert ev.compute(data) is ev.compute(data)
+    assert ev.compute(data, speeds_kmh=(50.0,)) == [rr.PAPER_VEHICLE.carbody_mass * 50.0]
 
 
 # --------------------------------------------------------------------------- selection and summaries

@@ -37,8 +37,8 @@ def _ok(result):
 
 
 @pytest.fixture(scope="module")
-def table1():
-    return claims.evaluate(rr.PAPER_VEHICLE)
+def table1(paper_claim_verdicts):
+    return paper_claim_verdicts
 
 
 @pytest.fixture(scope="module")

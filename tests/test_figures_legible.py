@@ -22,7 +22,6 @@ from legibility import (  # noqa: E402
     small_text,
 )
 
-import railride as rr  # noqa: E402
 from railride.figures import BOOK_FIGURES, PAPER_FIGURES  # noqa: E402
 from railride.plotting import paper_figure, styled  # noqa: E402
 
@@ -71,8 +70,8 @@ def test_a_clean_figure_passes_every_check():
 
 # --------------------------------------------------------------------------- the book's figures
 @pytest.mark.parametrize("key", sorted(FIGURES))
-def test_every_figure_of_the_book_is_legible_on_a_laptop_and_a_phone(key):
+def test_every_figure_of_the_book_is_legible_on_a_laptop_and_a_phone(key, paper_evidence):
     item = FIGURES[key]
-    fig = item.plot(item.data(rr.PAPER_VEHICLE))
+    fig = item.plot(paper_evidence.compute(item.data))  # the data of Table 1, computed once per session
     found = problems(fig)
     assert not found, f"{key}: " + "; ".join(found[:12])

@@ -15,7 +15,8 @@ repository holding a copy of book/ and of the samples in tests/data/lab/, on loo
   ```{...}, as a Markdown renderer without MyST leaves them.
 
 Opening a chapter, *Restart Kernel and Run All*, saving it: ``git status --porcelain`` of the copy stays empty.
-Screenshots of the chapters are written to _build/screenshots/lab-CHAPTER.png.
+Screenshots of the chapters are written to _build/screenshots/lab-CHAPTER.png (the first screen; the whole notebook
+with RAILRIDE_SCREENSHOTS=full, `make screenshots`).
 
 Each check is first shown to trip on a broken sample (tests/data/lab/: raw roles, a figure glued with display=False,
 a figure whose stored image does not decode, a notebook whose stored kernelspec JupyterLab rewrites) and to pass a
@@ -49,7 +50,7 @@ import run_notebooks  # noqa: E402 (tools/ is not a package)
 
 # Chapters opened in JupyterLab: two with figures; the first is opened as the .ipynb, the second as the .md
 # (Open With -> Jupytext Notebook), the two ways the README gives.
-CHAPTERS = ("results", "filtering")
+CHAPTERS = ("model", "filtering")  # two with figures, math and citations; the lighter ones to run (results: 2x)
 RUN_TIMEOUT = 600.0  # s, to run one chapter: a guard against a hang, not a performance claim
 NO_CHROMIUM = cdp.NO_CHROMIUM + ": the JupyterLab checks of the chapters are skipped"
 CHECKS = ("hidden_figures", "images_not_shown", "no_figure_shown", "raw_myst")
@@ -277,7 +278,8 @@ class Notebook:
         return self.tab.evaluate("jupyterapp.shell.currentWidget.context.model.dirty")
 
     def screenshot(self, path: Path) -> None:
-        """A PNG of the notebook from its top, as tall as its cells (at most 16 000 px)."""
+        """A PNG of the notebook from its top: its first screen, or (RAILRIDE_SCREENSHOTS=full) as tall as its cells
+        (at most 16 000 px)."""
         tab, (width, height) = self.tab, cdp.LAPTOP
         overflow = (
             "(() => { const p = jupyterapp.shell.currentWidget.content.node; const cells = p.querySelectorAll("
@@ -285,7 +287,8 @@ class Notebook:
             " return Math.max(0, last - p.getBoundingClientRect().bottom + p.scrollTop); })()"
         )
         tab.evaluate("jupyterapp.shell.currentWidget.content.node.scrollTop = 0")
-        for _ in range(4):  # the notebook grows with the window: enlarge until its last cell is inside
+        # the notebook grows with the window: enlarge until its last cell is inside
+        for _ in range(4 if cdp.FULL_SCREENSHOTS else 0):
             extra = tab.evaluate(overflow)
             if extra <= 2 or height >= 16000:
                 break

@@ -43,9 +43,9 @@ def table1_run(tmp_path_factory, run_cli):
 
 
 @pytest.fixture(scope="module")
-def table1_verdicts():
-    """``claims.evaluate`` for Table 1, called here (what ``claims.csv`` must hold)."""
-    return claims.evaluate(rr.PAPER_VEHICLE)
+def table1_verdicts(paper_claim_verdicts):
+    """``claims.evaluate`` for Table 1, called in this process (what ``claims.csv`` must hold)."""
+    return paper_claim_verdicts
 
 
 @pytest.fixture(scope="module")
@@ -90,14 +90,14 @@ def test_reproduce_json_lists_exactly_the_files_it_wrote(table1_run):
 
 
 def test_every_csv_and_markdown_file_equals_the_data_computed_again_byte_for_byte(
-    table1_run, table1_verdicts, tmp_path
+    table1_run, table1_verdicts, paper_evidence, tmp_path
 ):
     """Reproducible (no unseeded draw, no order that varies) and the very data the book plots, figure by figure."""
     from railride.figures.comfort import table2_columns
     from railride.figures.model import table1_columns
 
     out, _ = table1_run
-    again = {key: item.data(rr.PAPER_VEHICLE).columns() for key, item in PAPER_FIGURES.items()}
+    again = {key: paper_evidence.compute(item.data).columns() for key, item in PAPER_FIGURES.items()}
     tables = {
         "table01": table1_columns(rr.PAPER_VEHICLE),
         "table02": table2_columns(),

@@ -30,6 +30,7 @@ so any change, for better or worse, is noticed.
 
 from __future__ import annotations
 
+import inspect
 import math
 import numbers
 from collections.abc import Callable, Hashable, Iterable
@@ -395,6 +396,10 @@ class Evidence:
     def compute(self, fn: Callable[..., Any], *args: Hashable, **kwargs: Hashable) -> Any:
         """``fn(vehicle, *args, **kwargs)``, computed on the first call and remembered.
 
+        Calls are the same when they bind the same values to ``fn``'s parameters,
+        defaults included: ``compute(fig13_data)`` (as ``reproduce`` draws Fig. 13) and
+        ``compute(fig13_data, track="low")`` (as a claim asks for it) share one computation.
+
         Parameters
         ----------
         fn : callable
@@ -414,7 +419,7 @@ class Evidence:
         >>> ev.compute(rr.comfort_index, 250.0) is ev.compute(rr.comfort_index, 250.0)
         True
         """
-        key = (fn, args, tuple(sorted(kwargs.items())))
+        key = _call_key(fn, args, kwargs)
         if key not in self._memo:
             self._memo[key] = fn(self.vehicle, *args, **kwargs)
         return self._memo[key]
@@ -439,6 +444,27 @@ class Evidence:
         from railride.paper import resonance_frequencies
 
         return self.compute(resonance_frequencies)
+
+
+def _call_key(fn: Callable[..., Any], args: tuple, kwargs: dict[str, Any]) -> Hashable:
+    """What ``fn(vehicle, *args, **kwargs)`` is called with, by parameter name, leaving out every argument equal to
+    its parameter's default (as given where ``fn`` has no signature these arguments fit)."""
+    try:
+        signature = inspect.signature(fn)
+        bound = signature.bind(None, *args, **kwargs)
+    except (TypeError, ValueError):  # no signature (a builtin), or one these arguments do not fit: fn will say so
+        return (fn, args, tuple(sorted(kwargs.items())))
+    given = list(bound.arguments.items())[1:]  # (not the vehicle)
+    return (fn, tuple((k, v) for k, v in given if not _is_default(v, signature.parameters[k].default)))
+
+
+def _is_default(value: Any, default: Any) -> bool:
+    if value is default:
+        return True
+    try:
+        return type(value) is type(default) and bool(value == default)
+    except (TypeError, ValueError):  # (arrays)
+        return False
 
 
 # --------------------------------------------------------------------------- the registry
