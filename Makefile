@@ -42,13 +42,16 @@ endif
 SECOND = OPENBLAS_CORETYPE=$(SECOND_KERNEL) NPY_DISABLE_CPU_FEATURES="$(SECOND_NUMPY)"
 CORE   = $(BIN)/python -c 'import numpy' 2>&1 | sed -n 's/^Core: //p' | head -n 1
 
-# uv (pinned in requirements.txt) installs the pinned environment in under a minute where pip takes nearly three;
-# where uv cannot reach the package index (a proxy it does not know, say) pip installs the same pins.
+# uv (pinned in requirements.txt) installs the pinned environment in half a minute where pip takes nearly three;
+# where uv cannot reach the package index (a proxy it does not know, say) pip installs the same pins. Nothing is
+# compiled ahead: Python writes each module's bytecode when it first imports it (only what the checks use), whatever
+# PYTHONDONTWRITEBYTECODE the shell sets, so later runs start as fast as a compiled install.
 UV = $(shell grep -m 1 '^uv==' requirements.txt)
+unexport PYTHONDONTWRITEBYTECODE
 $(STAMP): requirements.txt pyproject.toml
 	$(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --disable-pip-version-check $(UV)
-	$(BIN)/uv pip install --quiet --python $(BIN)/python --compile-bytecode -r requirements.txt || \
+	$(BIN)/uv pip install --quiet --python $(BIN)/python -r requirements.txt || \
 	  $(BIN)/python -m pip install --quiet --disable-pip-version-check -r requirements.txt
 	$(BIN)/python -m pip install --quiet --disable-pip-version-check --no-deps --no-build-isolation -e .
 	touch $(STAMP)

@@ -119,9 +119,6 @@ def _sections(text: str) -> list[float]:
 
 def _cmd_comfort_beyond(args: argparse.Namespace) -> str:
     """``--method standard`` (EN 12299 time-domain method) and ``--index sperling`` (W_z)."""
-    from railride.sperling import sperling_index
-    from railride.standard import standard_comfort_index
-
     if args.index == "sperling" and args.method != "gaussian":
         raise ValueError("--index sperling is computed from the PSD; it takes no --method")
     if args.seed is not None and args.method != "standard":
@@ -131,11 +128,15 @@ def _cmd_comfort_beyond(args: argparse.Namespace) -> str:
     vehicle = _vehicle(args.vehicle)
     spread: dict[str, float] = {}
     if args.index == "sperling":
+        from railride.sperling import sperling_index
+
         wz = sperling_index(vehicle, args.speed, args.track)
         values, label = wz.as_dict(), "W_z"
         extra = {"band_hz": list(wz.band_hz)}
         title = f"Sperling's W_z at {args.speed:g} km/h, {args.track}-quality track (vertical)"
     else:
+        from railride.standard import standard_comfort_index  # (scipy.signal: imported for this command only)
+
         res = standard_comfort_index(
             vehicle, args.speed, args.track, seed=0 if args.seed is None else args.seed, sections=args.sections
         )
