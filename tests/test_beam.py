@@ -14,6 +14,13 @@ def test_first_free_free_root_solves_the_frequency_equation():
     assert np.cos(bl) * np.cosh(bl) == pytest.approx(1.0, abs=1e-9)
 
 
+def test_first_free_free_root_is_brents_root_on_the_bracket_to_the_last_bit():
+    from scipy.optimize import brentq
+
+    brent = brentq(lambda x: np.cos(x) - 1.0 / np.cosh(x), 1.5 * np.pi, 2.0 * np.pi, xtol=1e-14)
+    assert rr.first_free_free_root() == float(brent)
+
+
 def test_first_free_free_root_matches_the_tabulated_value():
     # Tabulated first root of cos x cosh x = 1 (e.g. Blevins, Formulas for natural frequency and mode shape): 4.73004074
     assert rr.first_free_free_root() == pytest.approx(4.73004074, abs=1e-8)
