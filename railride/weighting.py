@@ -233,23 +233,23 @@ def weighting_wab(c: WeightingConstants = EN12299_WB) -> signal.TransferFunction
     return _transfer_function(*_wab_coefficients(c))
 
 
-Coefficients = tuple[NDArray[np.float64], NDArray[np.float64]]
+_Coefficients = tuple[NDArray[np.float64], NDArray[np.float64]]
 
 
-def _wa_coefficients(c: WeightingConstants) -> Coefficients:
+def _wa_coefficients(c: WeightingConstants) -> _Coefficients:
     """``(num, den)`` of ``W_a`` in descending powers of ``s``, ``den`` monic (eq. 20)."""
     num = np.array([(2 * np.pi * c.f2) ** 2, 0.0, 0.0])
     return num, np.polymul(second_order_factor(c.f1, c.q1), second_order_factor(c.f2, c.lowpass_q))
 
 
-def _wb_coefficients(c: WeightingConstants) -> Coefficients:
+def _wb_coefficients(c: WeightingConstants) -> _Coefficients:
     """``(num, den)`` of ``W_b``, ``den`` monic (eq. 21)."""
     gain = 2 * np.pi * c.k * c.f4**2 * c.f6**2 / (c.f3 * c.f5**2)
     num = gain * np.polymul([1.0, 2 * np.pi * c.f3], second_order_factor(c.f5, c.q3))
     return num, np.polymul(second_order_factor(c.f4, c.q2), second_order_factor(c.f6, c.q4))
 
 
-def _wab_coefficients(c: WeightingConstants) -> Coefficients:
+def _wab_coefficients(c: WeightingConstants) -> _Coefficients:
     """``(num, den)`` of ``W_ab = W_a · W_b`` (eq. 19)."""
     (na, da), (nb, db) = _wa_coefficients(c), _wb_coefficients(c)
     return np.polymul(na, nb), np.polymul(da, db)

@@ -396,9 +396,10 @@ class Evidence:
     def compute(self, fn: Callable[..., Any], *args: Hashable, **kwargs: Hashable) -> Any:
         """``fn(vehicle, *args, **kwargs)``, computed on the first call and remembered.
 
-        Calls are the same when they bind the same values to ``fn``'s parameters,
-        defaults included: ``compute(fig13_data)`` (as ``reproduce`` draws Fig. 13) and
-        ``compute(fig13_data, track="low")`` (as a claim asks for it) share one computation.
+        Calls are the same when they bind the same values to ``fn``'s parameters, an
+        argument equal to its default counting as left out: ``compute(fig13_data)`` (as
+        ``reproduce`` draws Fig. 13) and ``compute(fig13_data, track="low")`` (as a claim
+        asks for it) share one computation.
 
         Parameters
         ----------
