@@ -1,4 +1,9 @@
-"""The command line: JSON contracts and one-line errors with a non-zero exit."""
+"""The command line: JSON contracts and one-line errors with a non-zero exit.
+
+Most cases call the command line in this process (``run_cli``, the same ``main`` a user's ``python -m railride``
+runs); each command and each kind of mistake also runs once as a user runs it, in a fresh interpreter
+(``run_cli_process``): its exit status, its streams and what it prints come from the real entry point.
+"""
 
 import json
 import subprocess
@@ -6,9 +11,21 @@ import sys
 
 import pytest
 
-
-def run(*args):
-    return subprocess.run([sys.executable, "-m", "railride", *args], capture_output=True, text=True, timeout=120)
+# (args, words in the one error line): the first two also run in a fresh interpreter (a value the library refuses,
+# and a usage error argparse reports)
+MISTAKES = [
+    (["comfort", "--speed", "-5"], "speed_kmh must be finite and > 0"),
+    ([], "required"),
+    (["comfort", "--speed", "0"], "speed_kmh must be finite and > 0"),
+    (["comfort", "--speed", "fast"], "invalid float value"),
+    (["comfort", "--speed", "100", "--track", "medium"], "unknown track quality"),
+    (["filtering", "--frequency", "0"], "f_hz must be finite and > 0"),
+    (["filtering", "--frequency", "8", "--nmax", "0"], "n_max"),
+    (["filtering", "--frequency", "8", "--nmax", "100000000"], "n_max"),
+    (["filtering", "--frequency", "1e308"], "above the largest accepted frequency"),
+    (["modes", "--vehicle", "missing.json"], "cannot read vehicle file"),
+    (["comfort"], "required"),
+]
 
 
 def test_the_command_line_starts_without_the_slow_imports_its_common_commands_do_not_need():
@@ -26,8 +43,8 @@ def test_the_command_line_starts_without_the_slow_imports_its_common_commands_do
     assert lines[0] == "[]" and lines[-1] == "['scipy.optimize']", out.stdout
 
 
-def test_comfort_json_gives_the_three_points_and_the_inputs():
-    out = run("comfort", "--speed", "250", "--track", "low", "--json")
+def test_comfort_json_gives_the_three_points_and_the_inputs(run_cli):
+    out = run_cli("comfort", "--speed", "250", "--track", "low", "--json")
     assert out.returncode == 0, out.stderr
     data = json.loads(out.stdout)
     assert set(data["N_MV"]) == {"C", "B1", "B2"}
@@ -36,8 +53,8 @@ def test_comfort_json_gives_the_three_points_and_the_inputs():
     assert data["vehicle"]["bending_stiffness"] == 3.02e9
 
 
-def test_modes_json_lists_every_mode_with_name_frequency_and_damping():
-    out = run("modes", "--json")
+def test_modes_json_lists_every_mode_with_name_frequency_and_damping(run_cli_process):
+    out = run_cli_process("modes", "--json")
     assert out.returncode == 0, out.stderr
     data = json.loads(out.stdout)
     assert len(data) == 7
@@ -45,57 +62,42 @@ def test_modes_json_lists_every_mode_with_name_frequency_and_damping():
     assert "carbody bending" in {m["name"] for m in data}
 
 
-def test_filtering_json_gives_velocities_by_wheelbase_and_motion():
-    out = run("filtering", "--frequency", "8", "--nmax", "3", "--json")
+def test_filtering_json_gives_velocities_by_wheelbase_and_motion(run_cli_process):
+    out = run_cli_process("filtering", "--frequency", "8", "--nmax", "3", "--json")
     assert out.returncode == 0, out.stderr
     fams = json.loads(out.stdout)["families"]
     assert [f["equation"] for f in fams] == [28, 29, 30, 31]
     assert fams[2]["wheelbase"] == "carbody" and fams[2]["speed_kmh"][1] == pytest.approx(364.8, abs=0.1)
 
 
-def test_text_output_is_readable():
-    out = run("comfort", "--speed", "120")
+def test_text_output_is_readable(run_cli_process):
+    out = run_cli_process("comfort", "--speed", "120")
     assert out.returncode == 0 and "B2" in out.stdout
 
 
-def test_vehicle_file_overrides_apply(tmp_path):
+def test_vehicle_file_overrides_apply(tmp_path, run_cli):
     f = tmp_path / "stiff.toml"
     f.write_text("bending_stiffness = 4.93e9\n")
-    base = json.loads(run("modes", "--json").stdout)
-    stiff = json.loads(run("modes", "--json", "--vehicle", str(f)).stdout)
+    base = json.loads(run_cli("modes", "--json").stdout)
+    stiff = json.loads(run_cli("modes", "--json", "--vehicle", str(f)).stdout)
     pick = {m["name"]: m["frequency_hz"] for m in base}, {m["name"]: m["frequency_hz"] for m in stiff}
     assert pick[1]["carbody bending"] > pick[0]["carbody bending"] + 1.0
 
 
-@pytest.mark.parametrize(
-    ("args", "message"),
-    [
-        (["comfort", "--speed", "-5"], "speed_kmh must be finite and > 0"),
-        (["comfort", "--speed", "0"], "speed_kmh must be finite and > 0"),
-        (["comfort", "--speed", "fast"], "invalid float value"),
-        (["comfort", "--speed", "100", "--track", "medium"], "unknown track quality"),
-        (["filtering", "--frequency", "0"], "f_hz must be finite and > 0"),
-        (["filtering", "--frequency", "8", "--nmax", "0"], "n_max"),
-        (["filtering", "--frequency", "8", "--nmax", "100000000"], "n_max"),
-        (["filtering", "--frequency", "1e308"], "above the largest accepted frequency"),
-        (["modes", "--vehicle", "missing.json"], "cannot read vehicle file"),
-        (["comfort"], "required"),
-        ([], "required"),
-    ],
-)
-def test_user_mistake_prints_one_line_and_exits_non_zero(args, message):
-    out = run(*args)
+@pytest.mark.parametrize(("args", "message"), MISTAKES)
+def test_user_mistake_prints_one_line_and_exits_non_zero(args, message, run_cli, run_cli_process):
+    out = (run_cli_process if MISTAKES.index((args, message)) < 2 else run_cli)(*args)
     assert out.returncode == 2
     lines = out.stderr.strip().splitlines()
     assert len(lines) == 1 and lines[0].startswith("railride: error:") and message in lines[0]
     assert "Traceback" not in out.stderr
 
 
-def test_bad_vehicle_file_names_the_unknown_key_and_the_bad_value(tmp_path):
+def test_bad_vehicle_file_names_the_unknown_key_and_the_bad_value(tmp_path, run_cli):
     f = tmp_path / "bad.json"
     f.write_text('{"wheel_radius": 0.46}')
-    out = run("modes", "--vehicle", str(f))
+    out = run_cli("modes", "--vehicle", str(f))
     assert out.returncode == 2 and "wheel_radius" in out.stderr
     f.write_text('{"bogie_mass": -3200}')
-    out = run("modes", "--vehicle", str(f))
+    out = run_cli("modes", "--vehicle", str(f))
     assert out.returncode == 2 and "bogie_mass must be > 0" in out.stderr
