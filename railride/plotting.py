@@ -52,6 +52,9 @@ STYLE = {
     "savefig.transparent": False,
     "figure.figsize": (WIDTH_IN, 3.4),
     "figure.dpi": 100,
+    # every figure asks for its layout engine itself; a user's matplotlibrc does not add one
+    "figure.autolayout": False,
+    "figure.constrained_layout.use": False,
     "axes.grid": True,
     "grid.color": "0.85",
     "grid.linewidth": 0.6,

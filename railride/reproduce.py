@@ -81,7 +81,9 @@ def _writers(vehicle: Vehicle) -> list[Callable[[Path], list[Path]]]:
                 data = evidence.compute(item.data)
                 fig = item.plot(data)
                 fig.savefig(png, format="png", dpi=150, metadata={"Software": None})
-                fig.set_layout_engine("none")  # the PDF keeps the PNG's layout: not solved again (a second a figure)
+                # the PDF keeps the PNG's layout: no layout engine left, so savefig neither solves it again nor
+                # draws the figure once more to prepare it (half a second a figure)
+                fig.set_layout_engine(None)
                 fig.savefig(pdf, format="pdf", metadata={"CreationDate": None, "Producer": None, "Creator": None})
                 plt.close(fig)
             paths = [out / f"{key}.png", out / f"{key}.pdf", out / f"{key}.csv"]
