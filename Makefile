@@ -48,12 +48,20 @@ CORE   = $(BIN)/python -c 'import numpy' 2>&1 | sed -n 's/^Core: //p' | head -n 
 # PYTHONDONTWRITEBYTECODE the shell sets, so later runs start as fast as a compiled install.
 UV = $(shell grep -m 1 '^uv==' requirements.txt)
 unexport PYTHONDONTWRITEBYTECODE
+# The modules the checks start with, imported once here, two processes side by side: their bytecode is written
+# now (about 14 s) rather than by every check's processes at once when a fresh clone's `make test` starts them
+# side by side, each compiling the same modules (about 40 s more in all, measured).
+WARM_SCIENCE = railride.figures.trust, railride.claims.results, railride.cli, scipy.integrate, IPython, \
+  ipykernel.kernelapp, papermill, nbval.plugin, hypothesis, xdist, pytest
+WARM_JUPYTER = jupyterlab.labapp, jupytext, jupyter_book.cli.main, myst_nb, sphinx_book_theme, sphinxcontrib.bibtex
 $(STAMP): requirements.txt pyproject.toml
 	$(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --disable-pip-version-check $(UV)
-	$(BIN)/uv pip install --quiet --python $(BIN)/python -r requirements.txt || \
-	  $(BIN)/python -m pip install --quiet --disable-pip-version-check -r requirements.txt
-	$(BIN)/python -m pip install --quiet --disable-pip-version-check --no-deps --no-build-isolation -e .
+	$(BIN)/uv pip install --quiet --python $(BIN)/python -r requirements.txt && \
+	  $(BIN)/uv pip install --quiet --python $(BIN)/python --no-deps --no-build-isolation -e . || { \
+	  $(BIN)/python -m pip install --quiet --disable-pip-version-check -r requirements.txt && \
+	  $(BIN)/python -m pip install --quiet --disable-pip-version-check --no-deps --no-build-isolation -e .; }
+	$(BIN)/python -c 'import $(WARM_JUPYTER)' & warm=$$!; $(BIN)/python -c 'import $(WARM_SCIENCE)' && wait $$warm
 	touch $(STAMP)
 
 # The same configuration also goes where every kernel started from .venv reads it (sys.prefix/etc/ipython), so a

@@ -20,12 +20,16 @@ def _steady_state_by_time_integration(vehicle, f_hz, speed_kmh, settle_s=25.0, f
     omega = 2 * np.pi * f_hz
     phase = omega * np.array(vehicle.wheelset_offsets) / (speed_kmh / 3.6)
     minv = np.linalg.inv(s.M)
+    # as a first-order system y' = A y + b_cos cos(omega t) + b_sin sin(omega t), y = (p, p'): the same equation,
+    # with the matrix products done once instead of at every step of the integrator
+    a = np.block([[np.zeros((7, 7)), np.eye(7)], [-minv @ s.K, -minv @ s.C]])
+    # z_w = cos(wt + phase) = cos wt cos phase - sin wt sin phase; z_w' = -w (sin wt cos phase + cos wt sin phase)
+    forcing_cos = minv @ (s.R @ np.cos(phase) - omega * s.P @ np.sin(phase))
+    forcing_sin = minv @ (-s.R @ np.sin(phase) - omega * s.P @ np.cos(phase))
+    b_cos, b_sin = np.concatenate([np.zeros(7), forcing_cos]), np.concatenate([np.zeros(7), forcing_sin])
 
     def rhs(t, y):
-        q, qd = y[:7], y[7:]
-        zw = np.cos(omega * t + phase)
-        zwd = -omega * np.sin(omega * t + phase)
-        return np.concatenate([qd, minv @ (s.P @ zwd + s.R @ zw - s.C @ qd - s.K @ q)])
+        return a @ y + b_cos * np.cos(omega * t) + b_sin * np.sin(omega * t)
 
     t_end = settle_s + fit_periods / f_hz  # the slowest free mode (bounce) decays by e^-16 in 25 s
     t_fit = np.linspace(t_end - fit_periods / f_hz, t_end, 400)
