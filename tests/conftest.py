@@ -46,6 +46,11 @@ settings.load_profile(_profile)
 # Everything else keeps its order; a run without xdist is unaffected but for the order.
 LONG_FIRST = ("test_reproduce.py", "test_rerun.py", "test_properties.py")
 
+# Every test that reads Table 1's shared Evidence (`paper_evidence`, directly or through `paper_claim_verdicts`) runs
+# on one worker, in one xdist_group with the tests of `railride reproduce` (tests/test_reproduce.py): the figures'
+# data and the claims of Table 1 are then computed once per run, not once per worker.
+TABLE1_GROUP = "table1-evidence"
+
 
 def pytest_collection_modifyitems(config, items):
     def rank(item) -> int:
@@ -53,6 +58,9 @@ def pytest_collection_modifyitems(config, items):
         return LONG_FIRST.index(name) if name in LONG_FIRST else len(LONG_FIRST)
 
     items.sort(key=rank)  # stable: within a file, and for every other file, the collected order
+    for item in items:
+        if "paper_evidence" in getattr(item, "fixturenames", ()) and not any(item.iter_markers("xdist_group")):
+            item.add_marker(pytest.mark.xdist_group(TABLE1_GROUP))
 
 
 @dataclass(frozen=True)

@@ -222,12 +222,15 @@ def test_for_another_vehicle_the_values_are_its_own_at_its_own_frequencies(other
     assert "EI = 3.02e9" not in verdicts["f-bending-beam"].text
 
 
-def test_the_evidence_computes_each_thing_once_and_the_verdicts_do_not_depend_on_sharing_it():
-    ev = Evidence(rr.PAPER_VEHICLE)
-    shared = [v.text for v in claims.evaluate(ev)]
-    calls = len(ev._memo)
-    claims.evaluate(ev)
-    assert len(ev._memo) == calls  # nothing recomputed
+def test_the_evidence_computes_each_thing_once_and_the_verdicts_do_not_depend_on_sharing_it(
+    paper_evidence, paper_claim_verdicts
+):
+    # the session's Evidence has served every claim (and the other tests of this worker's group): evaluating again
+    # computes nothing, and a fresh Evidence, shared by nothing, gives the same verdicts
+    shared = [v.text for v in paper_claim_verdicts]
+    calls = len(paper_evidence._memo)
+    assert [v.text for v in claims.evaluate(paper_evidence)] == shared
+    assert len(paper_evidence._memo) == calls  # nothing recomputed
     assert [v.text for v in claims.evaluate(rr.PAPER_VEHICLE)] == shared
 
 

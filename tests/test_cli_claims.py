@@ -66,10 +66,13 @@ def _agrees(doc, verdicts):
     assert doc["counts"] == {s: sum(v.status == s for v in verdicts) for s in STATUSES}
 
 
-def test_text_for_table_1_is_the_table_and_the_summary_of_every_claim(run_cli, table1):
-    out = _ok(run_cli("claims"))
-    assert out == claims.text_table(table1) + "\n\n" + claims.summary(table1) + "\n"
-    assert [line.split()[0] for line in out.splitlines()[1 : len(table1) + 1]] == [c.id for c in claims.all_claims()]
+def test_text_for_table_1_is_the_table_and_the_summary_of_the_claims_it_selects(run_cli, table1):
+    # one chapter's claims (every claim's verdict is checked through the JSON output)
+    out = _ok(run_cli("claims", "--chapter", "model"))
+    model = [v for v in table1 if v.claim.chapter == "model"]
+    assert out == claims.text_table(model) + "\n\n" + claims.summary(model) + "\n"
+    ids = [c.id for c in claims.all_claims() if c.chapter == "model"]
+    assert len(ids) > 1 and [line.split()[0] for line in out.splitlines()[1 : len(model) + 1]] == ids
 
 
 def test_json_for_table_1_holds_every_claim_as_claims_evaluate_judges_it(table1_json, table1):

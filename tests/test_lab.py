@@ -220,17 +220,32 @@ def tab(lab):
         yield cdp.new_page(ws, lab[0], timeout=120.0)
 
 
-class Notebook:
-    """A notebook open in JupyterLab in ``tab``, each in a fresh workspace (nothing else open)."""
+# Closes every document open in JupyterLab (what is unsaved is dropped, with no dialog) and shuts down every kernel:
+# the state of a fresh workspace, without loading JupyterLab again (each load costs the browser seconds of CPU)
+CLOSE_ALL = """(async () => {
+  for (const w of [...jupyterapp.shell.widgets('main')]) {
+    if (w.context) w.context.model.dirty = false;
+    w.dispose();
+  }
+  const sessions = jupyterapp.serviceManager.sessions;
+  await sessions.refreshRunning();
+  await Promise.all([...sessions.running()].map(s => sessions.shutdown(s.id)));
+  return true;
+})()"""
 
-    count = 0
+
+class Notebook:
+    """A notebook open in JupyterLab in ``tab``, alone: JupyterLab is loaded in a fresh workspace the first time,
+    and every later notebook opens after the one before is closed and its kernel shut down (nothing else open)."""
 
     def __init__(self, tab, lab, path: str, as_text: bool = False):
         self.tab, self.path = tab, path
         url, token = lab
-        Notebook.count += 1
-        tab.open(f"{url}lab/workspaces/test{Notebook.count}?reset&token={token}", settle=False)
-        tab.wait(lambda: tab.evaluate("!!window.jupyterapp"), "JupyterLab did not start in the page")
+        if tab.evaluate("!!(window.jupyterapp && jupyterapp.shell)"):
+            tab.evaluate(CLOSE_ALL)
+        else:
+            tab.open(f"{url}lab/workspaces/test?reset&token={token}", settle=False)
+            tab.wait(lambda: tab.evaluate("!!window.jupyterapp"), "JupyterLab did not start in the page")
         factory = "Jupytext Notebook" if as_text else "Notebook"
         tab.evaluate(
             "jupyterapp.restored.then(() => jupyterapp.commands.execute('docmanager:open',"
