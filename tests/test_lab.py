@@ -345,25 +345,35 @@ def test_the_git_check_trips_on_a_notebook_that_jupyterlab_rewrites(tab, lab, re
     assert "samples/stale.ipynb" in changed and "samples/stale.md" in changed, changed
 
 
-@pytest.mark.parametrize("chapter", CHAPTERS)
-def test_chapter_in_jupyterlab_shows_its_figures_and_no_raw_myst(tab, lab, chapter):
-    notebook = Notebook(tab, lab, f"book/{chapter}.ipynb")
-    found = notebook.inspect(_stored(BOOK / f"{chapter}.ipynb"))
-    notebook.screenshot(SHOTS / f"lab-{chapter}.png")
-    problems = {check: items for check, items in found.items() if items}
-    assert not problems, f"{chapter} in JupyterLab:\n" + "\n".join(f"  {c}: {i[:8]}" for c, i in problems.items())
+@pytest.fixture(scope="module", params=CHAPTERS)
+def chapter(request):
+    return request.param
 
 
-@pytest.mark.parametrize("chapter", CHAPTERS)
-def test_opening_running_and_saving_a_chapter_leaves_git_status_clean(tab, lab, repository, chapter):
+@pytest.fixture(scope="module")
+def opened(tab, lab, chapter):
+    """The chapter open in JupyterLab, once for both of its checks (pytest runs a chapter's tests together): the
+    first as the .ipynb, the second as the .md (Open With -> Jupytext Notebook, its outputs from the paired .ipynb)."""
     as_text = chapter == CHAPTERS[1]
     notebook = Notebook(tab, lab, f"book/{chapter}.{'md' if as_text else 'ipynb'}", as_text=as_text)
     with contextlib.suppress(TimeoutError):  # a chapter JupyterLab rewrites is marked modified once its kernel is up
         tab.wait(lambda: tab.evaluate(KERNEL_IDLE), "kernel", 60.0)
-    dirty_on_opening = notebook.dirty()
-    notebook.run_all_and_save()
+    notebook.dirty_on_opening = notebook.dirty()
+    return notebook
+
+
+def test_chapter_in_jupyterlab_shows_its_figures_and_no_raw_myst(opened, chapter):
+    found = opened.inspect(_stored(BOOK / f"{chapter}.ipynb"))
+    opened.screenshot(SHOTS / f"lab-{chapter}.png")
+    problems = {check: items for check, items in found.items() if items}
+    assert not problems, f"{chapter} in JupyterLab:\n" + "\n".join(f"  {c}: {i[:8]}" for c, i in problems.items())
+
+
+def test_opening_running_and_saving_a_chapter_leaves_git_status_clean(opened, repository):
+    assert opened.tab.evaluate(f"jupyterapp.shell.currentWidget.context.path === {json.dumps(opened.path)}")
+    opened.run_all_and_save()
     changed = _git(repository, "status", "--porcelain", "book/")
     diff = _git(repository, "diff", "--stat", "book/") + _git(repository, "diff", "book/")[:3000]
     _git(repository, "checkout", "-q", "--", "book/")
-    assert not dirty_on_opening, f"opening {notebook.path} marked it modified"
-    assert not changed, f"opening, running and saving {notebook.path} changed the repository:\n{changed}\n{diff}"
+    assert not opened.dirty_on_opening, f"opening {opened.path} marked it modified"
+    assert not changed, f"opening, running and saving {opened.path} changed the repository:\n{changed}\n{diff}"
