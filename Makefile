@@ -43,14 +43,14 @@ SECOND = OPENBLAS_CORETYPE=$(SECOND_KERNEL) NPY_DISABLE_CPU_FEATURES="$(SECOND_N
 CORE   = $(BIN)/python -c 'import numpy' 2>&1 | sed -n 's/^Core: //p' | head -n 1
 
 # uv (pinned in requirements.txt) installs the pinned environment in half a minute where pip takes nearly three;
-# where uv cannot reach the package index (a proxy it does not know, say) pip installs the same pins. Nothing is
-# compiled ahead: Python writes each module's bytecode when it first imports it (only what the checks use), whatever
-# PYTHONDONTWRITEBYTECODE the shell sets, so later runs start as fast as a compiled install.
+# where uv cannot reach the package index (a proxy it does not know, say) pip installs the same pins. The install
+# compiles nothing (uv's --compile-bytecode compiles every package, about 26 s more): Python writes a module's
+# bytecode when it first imports it, whatever PYTHONDONTWRITEBYTECODE the shell sets. The modules the checks start
+# with are imported once at the end of the set-up, two processes side by side (about 14 s), so that their bytecode
+# is written then, not by all the checks' first processes at once, each compiling the same modules (a fresh
+# clone's `make test` took about 40 s more, measured).
 UV = $(shell grep -m 1 '^uv==' requirements.txt)
 unexport PYTHONDONTWRITEBYTECODE
-# The modules the checks start with, imported once here, two processes side by side: their bytecode is written
-# now (about 14 s) rather than by every check's processes at once when a fresh clone's `make test` starts them
-# side by side, each compiling the same modules (about 40 s more in all, measured).
 WARM_SCIENCE = railride.figures.trust, railride.claims.results, railride.cli, scipy.integrate, IPython, \
   ipykernel.kernelapp, papermill, nbval.plugin, hypothesis, xdist, pytest
 WARM_JUPYTER = jupyterlab.labapp, jupytext, jupyter_book.cli.main, myst_nb, sphinx_book_theme, sphinxcontrib.bibtex

@@ -47,8 +47,9 @@ settings.load_profile(_profile)
 LONG_FIRST = ("test_reproduce.py", "test_rerun.py", "test_properties.py")
 
 # Every test that reads Table 1's shared Evidence (`paper_evidence`, directly or through `paper_claim_verdicts`) runs
-# on one worker, in one xdist_group with the tests of `railride reproduce` (tests/test_reproduce.py): the figures'
-# data and the claims of Table 1 are then computed once per run, not once per worker.
+# on one worker, in one xdist_group with the tests of `railride reproduce` (tests/test_reproduce.py, whose module
+# fixtures must run once per session): the figures' data and the claims of Table 1 are then computed once per run,
+# not once per worker.
 TABLE1_GROUP = "table1-evidence"
 
 
@@ -59,7 +60,8 @@ def pytest_collection_modifyitems(config, items):
 
     items.sort(key=rank)  # stable: within a file, and for every other file, the collected order
     for item in items:
-        if "paper_evidence" in getattr(item, "fixturenames", ()) and not any(item.iter_markers("xdist_group")):
+        shares = item.path.name == "test_reproduce.py" or "paper_evidence" in getattr(item, "fixturenames", ())
+        if shares and not any(item.iter_markers("xdist_group")):
             item.add_marker(pytest.mark.xdist_group(TABLE1_GROUP))
 
 

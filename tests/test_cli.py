@@ -11,20 +11,20 @@ import sys
 
 import pytest
 
-# (args, words in the one error line): the first two also run in a fresh interpreter (a value the library refuses,
-# and a usage error argparse reports)
+# (args, words in the one error line, run in a fresh interpreter too): a value the library refuses and a usage
+# error argparse reports run as a user runs them; the rest in this process
 MISTAKES = [
-    (["comfort", "--speed", "-5"], "speed_kmh must be finite and > 0"),
-    ([], "required"),
-    (["comfort", "--speed", "0"], "speed_kmh must be finite and > 0"),
-    (["comfort", "--speed", "fast"], "invalid float value"),
-    (["comfort", "--speed", "100", "--track", "medium"], "unknown track quality"),
-    (["filtering", "--frequency", "0"], "f_hz must be finite and > 0"),
-    (["filtering", "--frequency", "8", "--nmax", "0"], "n_max"),
-    (["filtering", "--frequency", "8", "--nmax", "100000000"], "n_max"),
-    (["filtering", "--frequency", "1e308"], "above the largest accepted frequency"),
-    (["modes", "--vehicle", "missing.json"], "cannot read vehicle file"),
-    (["comfort"], "required"),
+    (["comfort", "--speed", "-5"], "speed_kmh must be finite and > 0", True),
+    ([], "required", True),
+    (["comfort", "--speed", "0"], "speed_kmh must be finite and > 0", False),
+    (["comfort", "--speed", "fast"], "invalid float value", False),
+    (["comfort", "--speed", "100", "--track", "medium"], "unknown track quality", False),
+    (["filtering", "--frequency", "0"], "f_hz must be finite and > 0", False),
+    (["filtering", "--frequency", "8", "--nmax", "0"], "n_max", False),
+    (["filtering", "--frequency", "8", "--nmax", "100000000"], "n_max", False),
+    (["filtering", "--frequency", "1e308"], "above the largest accepted frequency", False),
+    (["modes", "--vehicle", "missing.json"], "cannot read vehicle file", False),
+    (["comfort"], "required", False),
 ]
 
 
@@ -84,9 +84,9 @@ def test_vehicle_file_overrides_apply(tmp_path, run_cli):
     assert pick[1]["carbody bending"] > pick[0]["carbody bending"] + 1.0
 
 
-@pytest.mark.parametrize(("args", "message"), MISTAKES)
-def test_user_mistake_prints_one_line_and_exits_non_zero(args, message, run_cli, run_cli_process):
-    out = (run_cli_process if MISTAKES.index((args, message)) < 2 else run_cli)(*args)
+@pytest.mark.parametrize(("args", "message", "fresh_interpreter"), MISTAKES)
+def test_user_mistake_prints_one_line_and_exits_non_zero(args, message, fresh_interpreter, run_cli, run_cli_process):
+    out = (run_cli_process if fresh_interpreter else run_cli)(*args)
     assert out.returncode == 2
     lines = out.stderr.strip().splitlines()
     assert len(lines) == 1 and lines[0].startswith("railride: error:") and message in lines[0]

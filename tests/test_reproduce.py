@@ -1,10 +1,10 @@
 """``railride reproduce`` writes every paper figure and table, with the values the library computes, reproducibly.
 
-``reproduce`` runs twice per session (module fixtures, in the xdist group of Table 1's shared Evidence): once for
-Table 1, as ``--json``, and once for another vehicle. The values in its CSV files are checked against the library's
-own functions called here (``comfort_index``, ``acceleration_psd``, ``weighting_gain``, ``filtering_velocities``, the
-vehicle's fields, ``claims.evaluate``), and every CSV and Markdown file against the same data computed again in this
-process, byte for byte.
+``reproduce`` runs twice per session (module fixtures; tests/conftest.py puts this module in the xdist group of
+Table 1's shared Evidence): once for Table 1, as ``--json``, and once for another vehicle. The values in its CSV
+files are checked against the library's own functions called here (``comfort_index``, ``acceleration_psd``,
+``weighting_gain``, ``filtering_velocities``, the vehicle's fields, ``claims.evaluate``), and every CSV and Markdown
+file against the same data computed again in this process, byte for byte.
 """
 
 from __future__ import annotations
@@ -21,8 +21,6 @@ from railride import claims
 from railride.figures import PAPER_FIGURES
 from railride.figures.base import markdown_table, write_csv
 from railride.paper import PAPER_ITEMS
-
-pytestmark = pytest.mark.xdist_group("table1-evidence")  # with every test of Table 1's Evidence (conftest)
 
 FIGURE_KEYS = [f"fig{int(k.split('-')[1]):02d}" for k in PAPER_ITEMS if k.startswith("fig-")]
 OTHER = {"carbody_mass": 40800.0, "secondary_vertical_damping": 45000.0}

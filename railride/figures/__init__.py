@@ -22,8 +22,8 @@ from railride.figures.base import PaperFigure
 
 __all__ = ["PAPER_FIGURES", "BOOK_FIGURES", "PaperFigure"]
 
-_CHAPTERS = ("model", "comfort", "filtering", "results", "trust")
-_PAPER_CHAPTERS = _CHAPTERS[:4]
+_PAPER_CHAPTERS = ("model", "comfort", "filtering", "results")  # the chapters that reproduce figures of the paper
+_CHAPTERS = (*_PAPER_CHAPTERS, "trust")
 
 PAPER_FIGURES: dict[str, PaperFigure]
 """Key (``"fig01"`` … ``"fig13"``) -> the reproduced paper figure."""
