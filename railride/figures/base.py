@@ -17,9 +17,8 @@ from pathlib import Path
 from typing import Any, Protocol
 
 import numpy as np
-from numpy.typing import ArrayLike
+from numpy.typing import ArrayLike, NDArray
 
-from railride.formatting import significant
 from railride.vehicle import Vehicle
 
 __all__ = ["FigureData", "PaperFigure", "write_csv", "markdown_table"]
@@ -83,11 +82,23 @@ _CSV_DIGITS = 10
 """Significant digits of a float in a CSV or Markdown table (:func:`write_csv`, :func:`markdown_table`)."""
 
 
+def _float_text(x: float) -> str:
+    # ``g`` rounds to the significant digits; ``+ 0.0`` turns a negative zero into ``0``
+    return f"{x + 0.0:.{_CSV_DIGITS}g}"
+
+
 def _cell(value: Any) -> str:
     """One table cell: a float with ``_CSV_DIGITS`` significant digits and never ``-0``; anything else as text."""
     if isinstance(value, (float, np.floating)):
-        return f"{significant(float(value), _CSV_DIGITS):.{_CSV_DIGITS}g}"
+        return _float_text(float(value))
     return str(value)
+
+
+def _cells(values: NDArray[Any]) -> list[str]:
+    """:func:`_cell` of every entry of a flat column; a column of floats converted to Python floats at once."""
+    if values.dtype.kind == "f":
+        return [_float_text(x) for x in values.astype(np.float64).tolist()]
+    return [_cell(x) for x in values]
 
 
 def write_csv(columns: Mapping[str, ArrayLike], path: str | Path) -> None:
@@ -131,8 +142,7 @@ def write_csv(columns: Mapping[str, ArrayLike], path: str | Path) -> None:
     with open(path, "w", newline="", encoding="utf-8") as fh:
         writer = csv.writer(fh, lineterminator="\n")
         writer.writerow(list(cols))
-        for row in zip(*cols.values(), strict=True):
-            writer.writerow([_cell(x) for x in row])
+        writer.writerows(zip(*(_cells(v) for v in cols.values()), strict=True))
 
 
 def markdown_table(columns: Mapping[str, ArrayLike]) -> str:
