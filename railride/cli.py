@@ -246,10 +246,16 @@ def _cmd_reproduce(args: argparse.Namespace) -> str:
     matplotlib.use("Agg")  # files only: no window, whatever the machine has
     from railride.reproduce import reproduce_all
 
-    written = reproduce_all(args.out, _vehicle(args.vehicle), progress=None if sys.stderr is not None else False)
+    written = reproduce_all(
+        args.out,
+        _vehicle(args.vehicle),
+        images=not args.data_only,
+        progress=None if sys.stderr is not None else False,
+    )
     if args.json:
         return _dumps({"out": args.out, "files": sorted(p.name for p in written)})
-    return f"wrote {len(written)} files to {args.out}: figures fig01-fig13 (PNG, PDF, CSV), table01, table02, claims"
+    kinds = "CSV" if args.data_only else "PNG, PDF, CSV"
+    return f"wrote {len(written)} files to {args.out}: figures fig01-fig13 ({kinds}), table01, table02, claims"
 
 
 def _parser() -> _Parser:
@@ -308,6 +314,11 @@ def _parser() -> _Parser:
 
     p = sub.add_parser("reproduce", parents=[common], help="write every reproduced figure and table of the paper")
     p.add_argument("--out", required=True, metavar="DIR", help="output folder (created if missing)")
+    p.add_argument(
+        "--data-only",
+        action="store_true",
+        help="write the CSV and Markdown files only, not the figures' PNG and PDF (in about a third of the time)",
+    )
     p.set_defaults(run=_cmd_reproduce)
     return parser
 

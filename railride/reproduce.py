@@ -7,7 +7,9 @@ apart, and writes ``figNN.png``, ``figNN.pdf`` and the data behind it,
 ``figNN.csv``; Tables 1 and 2 and the verdict on every claim of the paper
 (:func:`railride.claims.evaluate`, the table of ``railride claims``) go to
 ``table01``, ``table02`` and ``claims`` as CSV and Markdown. CSV files are
-byte-identical from one run to the next.
+byte-identical from one run to the next. With ``--data-only`` (``images=False``)
+only the CSV and Markdown files are written, the same ones, in about a third of
+the time (drawing the figures is most of the work): for a sweep over vehicles.
 
 Nothing is left half-written: every file is written into a new folder beside
 the target (``.DIR.tmp-…``, in the same file system) and moved into place only
@@ -33,19 +35,23 @@ from pathlib import Path
 from railride._checks import flag
 from railride.vehicle import PAPER_VEHICLE, Vehicle, checked_vehicle
 
-__all__ = ["OUTPUT_NAMES", "reproduce_all"]
+__all__ = ["DATA_NAMES", "OUTPUT_NAMES", "reproduce_all"]
 
 
-def _names() -> list[str]:
+def _names(images: bool) -> tuple[str, ...]:
     from railride.figures import PAPER_FIGURES
 
-    figures = [f"{key}.{ext}" for key in PAPER_FIGURES for ext in ("png", "pdf", "csv")]
-    return figures + [f"{table}.{ext}" for table in ("table01", "table02", "claims") for ext in ("csv", "md")]
+    kinds = ("png", "pdf", "csv") if images else ("csv",)
+    figures = [f"{key}.{ext}" for key in PAPER_FIGURES for ext in kinds]
+    return tuple(figures + [f"{table}.{ext}" for table in ("table01", "table02", "claims") for ext in ("csv", "md")])
 
 
-OUTPUT_NAMES: tuple[str, ...] = tuple(_names())
+OUTPUT_NAMES: tuple[str, ...] = _names(images=True)
 """The files :func:`reproduce_all` writes, in order: ``figNN.png/.pdf/.csv`` for every paper figure, then the
 tables ``table01``, ``table02`` and ``claims`` as ``.csv`` and ``.md``."""
+
+DATA_NAMES: tuple[str, ...] = _names(images=False)
+"""The files :func:`reproduce_all` writes with ``images=False``: :data:`OUTPUT_NAMES` without the PNG and PDF."""
 
 
 def _file(path: Path, write: Callable[[Path], object]) -> None:
@@ -56,8 +62,9 @@ def _file(path: Path, write: Callable[[Path], object]) -> None:
         raise OSError(exc.errno, exc.strerror or str(exc), str(path)) from None
 
 
-def _writers(vehicle: Vehicle) -> list[Callable[[Path], list[Path]]]:
-    """One writer per item, in order; a writer takes the output folder and returns the files it wrote."""
+def _writers(vehicle: Vehicle, images: bool = True) -> list[Callable[[Path], list[Path]]]:
+    """One writer per item, in order; a writer takes the output folder and returns the files it wrote (a figure's
+    PNG and PDF only with ``images``)."""
     import matplotlib.pyplot as plt
 
     from railride import claims
@@ -74,11 +81,14 @@ def _writers(vehicle: Vehicle) -> list[Callable[[Path], list[Path]]]:
         item = PAPER_FIGURES[key]
 
         def write(out: Path) -> list[Path]:
+            data = evidence.compute(item.data)
+            if not images:
+                _file(out / f"{key}.csv", lambda p: write_csv(data.columns(), p))
+                return [out / f"{key}.csv"]
             # drawn into memory first: a failing disk then fails in our write (an OSError naming the file),
             # not inside a backend that may hide it
             png, pdf = io.BytesIO(), io.BytesIO()
             with house_style():
-                data = evidence.compute(item.data)
                 fig = item.plot(data)
                 fig.savefig(png, format="png", dpi=150, metadata={"Software": None})
                 # the PDF keeps the PNG's layout: no layout engine left, so savefig neither solves it again nor
@@ -126,8 +136,9 @@ def _kind(path: Path, *, follow: bool = True) -> str | None:
     return "file" if stat.S_ISREG(info.st_mode) or stat.S_ISLNK(info.st_mode) else "other"
 
 
-def _target(out_dir: object) -> Path:
-    """The output folder, checked before anything is computed (``TypeError`` / ``ValueError`` / ``OSError``)."""
+def _target(out_dir: object, names: tuple[str, ...]) -> Path:
+    """The output folder for the files ``names``, checked before anything is computed (``TypeError`` /
+    ``ValueError`` / ``OSError``)."""
     if not isinstance(out_dir, (str, os.PathLike)):
         raise TypeError(f"out_dir must be a path (str or Path), got {type(out_dir).__name__}")
     if isinstance(out_dir, str) and not out_dir.strip():
@@ -139,7 +150,7 @@ def _target(out_dir: object) -> Path:
     if kind is None and _kind(out.parent) != "folder":
         raise ValueError(f"cannot create output folder {out}: its parent {out.parent} does not exist")
     if kind == "folder":
-        for name in OUTPUT_NAMES:
+        for name in names:
             if _kind(out / name, follow=False) == "folder":
                 raise ValueError(f"output folder {out}: {name} exists and is a folder, so it cannot be replaced")
     return out
@@ -159,7 +170,7 @@ def _temporary_folder(out: Path) -> Path:
     raise OSError(errno.EEXIST, f"cannot create a temporary folder in {out.parent}", str(out))
 
 
-def _move_into_place(tmp: Path, out: Path) -> None:
+def _move_into_place(tmp: Path, out: Path, names: tuple[str, ...]) -> None:
     if not out.exists():
         try:
             os.rename(tmp, out)
@@ -168,8 +179,8 @@ def _move_into_place(tmp: Path, out: Path) -> None:
             pass
         except OSError as exc:
             raise OSError(exc.errno, f"cannot move the files into {out}: {exc.strerror}", str(out)) from None
-    _target(out)  # still a folder whose entries of our names are regular files
-    for name in OUTPUT_NAMES:
+    _target(out, names)  # still a folder whose entries of our names are regular files
+    for name in names:
         try:
             os.replace(tmp / name, out / name)
         except OSError as exc:
@@ -177,7 +188,9 @@ def _move_into_place(tmp: Path, out: Path) -> None:
     tmp.rmdir()
 
 
-def reproduce_all(out_dir: str | Path, vehicle: Vehicle = PAPER_VEHICLE, *, progress: bool | None = None) -> list[Path]:
+def reproduce_all(
+    out_dir: str | Path, vehicle: Vehicle = PAPER_VEHICLE, *, images: bool = True, progress: bool | None = None
+) -> list[Path]:
     """Write every reproduced figure (PNG, PDF, CSV) and table (CSV, Markdown) of the paper into ``out_dir``.
 
     All or nothing: the files are written into a new folder beside ``out_dir`` and moved into it only when
@@ -188,10 +201,14 @@ def reproduce_all(out_dir: str | Path, vehicle: Vehicle = PAPER_VEHICLE, *, prog
     ----------
     out_dir : str or Path
         Output folder; created if missing (its parent must exist). If it exists, the files of
-        :data:`OUTPUT_NAMES` in it are replaced and every other file is left alone.
+        :data:`OUTPUT_NAMES` (:data:`DATA_NAMES` without ``images``) in it are replaced and every other file is
+        left alone.
     vehicle : Vehicle
         The vehicle to compute for. For a vehicle other than Table 1 the
         claims about Table 1's own numbers say that they do not apply (``claims.csv``).
+    images : bool
+        Draw each figure into a PNG and a PDF beside its CSV (the default); ``False`` writes the data only
+        (:data:`DATA_NAMES`: the same CSV and Markdown files, byte for byte).
     progress : bool, optional
         Show a progress bar on stderr; by default only when stderr is a terminal.
 
@@ -207,12 +224,13 @@ def reproduce_all(out_dir: str | Path, vehicle: Vehicle = PAPER_VEHICLE, *, prog
         or its parent does not exist; or if the vehicle is refused
         (:func:`railride.response.accepted_vehicle`).
     TypeError
-        If ``vehicle`` is not a :class:`~railride.Vehicle`, ``out_dir`` not a path or ``progress`` not a bool.
+        If ``vehicle`` is not a :class:`~railride.Vehicle`, ``out_dir`` not a path, or ``images`` or ``progress``
+        not a bool.
     OSError
         If the outside world fails: the folder cannot be created or written (permission, a read-only file
         system, a full disk); the message names the path and the system's reason.
     RuntimeError
-        If the files written are not :data:`OUTPUT_NAMES` (a bug).
+        If the files written are not the ones named above (a bug).
 
     Examples
     --------
@@ -228,7 +246,8 @@ def reproduce_all(out_dir: str | Path, vehicle: Vehicle = PAPER_VEHICLE, *, prog
     from railride.response import accepted_vehicle
 
     accepted_vehicle(checked_vehicle("vehicle", vehicle))  # refused at once, in the words of every other path
-    out = _target(out_dir)
+    names = OUTPUT_NAMES if flag("images", images) else DATA_NAMES
+    out = _target(out_dir, names)
     if progress is None:
         show = sys.stderr is not None and sys.stderr.isatty()
     else:
@@ -236,7 +255,9 @@ def reproduce_all(out_dir: str | Path, vehicle: Vehicle = PAPER_VEHICLE, *, prog
     tmp = _temporary_folder(out)
     try:
         written: list[str] = []
-        for write in tqdm(_writers(vehicle), desc="reproducing", unit="item", disable=not show, file=sys.stderr):
+        for write in tqdm(
+            _writers(vehicle, images), desc="reproducing", unit="item", disable=not show, file=sys.stderr
+        ):
             try:
                 written += [p.name for p in write(tmp)]
             except OSError as exc:
@@ -245,9 +266,9 @@ def reproduce_all(out_dir: str | Path, vehicle: Vehicle = PAPER_VEHICLE, *, prog
                 raise OSError(
                     exc.errno, f"cannot write {where} (into {tmp}): {exc.strerror or exc}", str(where)
                 ) from None
-        if written != list(OUTPUT_NAMES):  # a bug, not the outside world
-            raise RuntimeError(f"reproduce wrote {written}, not the files of OUTPUT_NAMES")
-        _move_into_place(tmp, out)
+        if written != list(names):  # a bug, not the outside world
+            raise RuntimeError(f"reproduce wrote {written}, not the files {list(names)}")
+        _move_into_place(tmp, out, names)
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
-    return [out / name for name in OUTPUT_NAMES]
+    return [out / name for name in names]

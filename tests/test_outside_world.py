@@ -174,7 +174,7 @@ def test_an_existing_folder_keeps_its_other_files_and_gets_every_output_replaced
     (out / "notes.txt").write_text("mine")
     (out / "fig01.csv").write_text("old")
 
-    def cheap(vehicle):  # every output name, without computing the figures (the writing is what is tested)
+    def cheap(vehicle, images):  # every output name, without computing the figures (the writing is what is tested)
         def write(folder):
             for name in OUTPUT_NAMES:
                 (folder / name).write_text(f"new {name}")

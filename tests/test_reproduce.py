@@ -1,7 +1,9 @@
 """``railride reproduce`` writes every paper figure and table, with the values the library computes, reproducibly.
 
 ``reproduce`` runs twice per session (module fixtures; tests/conftest.py puts this module in the xdist group of
-Table 1's shared Evidence): once for Table 1, as ``--json``, and once for another vehicle. The values in its CSV
+Table 1's shared Evidence): once for Table 1, as ``--json``, and once for another vehicle with ``--data-only`` (the
+CSV and Markdown files: every paper figure is drawn for another vehicle by the chapters' re-runs,
+tests/test_rerun.py, with the same plot functions). The values in its CSV
 files are checked against the library's own functions called here (``comfort_index``, ``acceleration_psd``,
 ``weighting_gain``, ``filtering_velocities``, the vehicle's fields, ``claims.evaluate``), and every CSV and Markdown
 file against the same data computed again in this process, byte for byte.
@@ -21,6 +23,7 @@ from railride import claims
 from railride.figures import PAPER_FIGURES
 from railride.figures.base import markdown_table, write_csv
 from railride.paper import PAPER_ITEMS
+from railride.reproduce import DATA_NAMES, OUTPUT_NAMES, reproduce_all
 
 FIGURE_KEYS = [f"fig{int(k.split('-')[1]):02d}" for k in PAPER_ITEMS if k.startswith("fig-")]
 OTHER = {"carbody_mass": 40800.0, "secondary_vertical_damping": 45000.0}
@@ -48,11 +51,13 @@ def table1_verdicts(paper_claim_verdicts):
 
 @pytest.fixture(scope="module")
 def other_run(tmp_path_factory, run_cli):
-    """``railride reproduce --vehicle FILE`` for a vehicle other than Table 1: (the folder, the vehicle)."""
+    """``railride reproduce --vehicle FILE --data-only`` for a vehicle other than Table 1: (the folder, the
+    vehicle)."""
     tmp = tmp_path_factory.mktemp("reproduce-other")
     vehicle_file = tmp / "v.toml"
     vehicle_file.write_text("".join(f"{k} = {v!r}\n" for k, v in OTHER.items()), encoding="utf-8")
-    _run(run_cli, tmp / "out", "--vehicle", str(vehicle_file))
+    result = _run(run_cli, tmp / "out", "--vehicle", str(vehicle_file), "--data-only")
+    assert result.stdout.startswith(f"wrote {len(DATA_NAMES)} files to ") and "(CSV)" in result.stdout
     return tmp / "out", rr.PAPER_VEHICLE.replace(**OTHER)
 
 
@@ -80,6 +85,18 @@ def test_reproduce_writes_png_pdf_and_csv_of_every_figure_and_csv_and_markdown_o
     assert all((out / n).stat().st_size > 0 for n in names)
     assert all((out / n).read_bytes().startswith(b"\x89PNG") for n in names if n.endswith(".png"))
     assert all((out / n).read_bytes().startswith(b"%PDF") for n in names if n.endswith(".pdf"))
+
+
+def test_data_only_writes_every_csv_and_markdown_file_and_no_image(other_run):
+    out, _ = other_run
+    assert sorted(p.name for p in out.iterdir()) == sorted(DATA_NAMES)
+    assert sorted(DATA_NAMES) == sorted(n for n in OUTPUT_NAMES if not n.endswith((".png", ".pdf")))
+
+
+def test_reproduce_refuses_an_images_flag_that_is_not_a_bool_before_writing(tmp_path):
+    with pytest.raises(TypeError, match="images"):
+        reproduce_all(tmp_path / "out", images="no", progress=False)
+    assert list(tmp_path.iterdir()) == []
 
 
 def test_reproduce_json_lists_exactly_the_files_it_wrote(table1_run):
