@@ -286,6 +286,12 @@ def test_reproduce_refuses_an_output_path_that_is_a_file(tmp_path, capsys):
     assert len(err) == 1 and err[0].startswith("railride: error: output folder")
 
 
+def test_the_largest_double_is_written_rounded_to_10_digits_not_as_inf(tmp_path):
+    big = np.finfo(np.float64).max  # 1.7976931348623157e308: rounded up to 10 digits it is no longer a double
+    write_csv({"x": [big, -big]}, tmp_path / "big.csv")
+    assert (tmp_path / "big.csv").read_text(encoding="utf-8") == "x\n1.797693135e+308\n-1.797693135e+308\n"
+
+
 def test_a_negative_zero_is_written_as_0_in_csv_and_markdown_and_a_tiny_negative_keeps_its_sign(tmp_path):
     values = [-0.0, np.float32(-0.0), np.float64(-0.0), -1e-300, 0.0, -2.5]
     write_csv({"x": values}, tmp_path / "z.csv")
