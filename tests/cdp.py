@@ -229,7 +229,11 @@ def chromium(executable: str):
                     raise RuntimeError(f"{executable} did not start its DevTools endpoint (exit code {proc.poll()})")
                 time.sleep(0.05)
             port, path = active.read_text().split()
-            ws = websocket.create_connection(f"ws://127.0.0.1:{port}{path}", timeout=TIMEOUT, suppress_origin=True)
+            # without websocket-client's own UTF-8 check, byte by byte in Python (a third of this process's CPU on
+            # the screenshots it receives): recv() still decodes every text frame as strict UTF-8
+            ws = websocket.create_connection(
+                f"ws://127.0.0.1:{port}{path}", timeout=TIMEOUT, suppress_origin=True, skip_utf8_validation=True
+            )
             yield ws
             ws.close()
         finally:
