@@ -153,6 +153,13 @@ def _target(out_dir: object, names: tuple[str, ...]) -> Path:
         for name in names:
             if _kind(out / name, follow=False) == "folder":
                 raise ValueError(f"output folder {out}: {name} exists and is a folder, so it cannot be replaced")
+        # an export without images must not leave an earlier export's images beside data they do not show
+        stale = [n for n in OUTPUT_NAMES if n not in names and _kind(out / n, follow=False) is not None]
+        if stale:
+            raise ValueError(
+                f"output folder {out} holds {stale[0]} of an earlier export, which --data-only would leave beside "
+                "data it does not show: write into another folder, or without --data-only"
+            )
     return out
 
 
@@ -220,9 +227,9 @@ def reproduce_all(
     Raises
     ------
     ValueError
-        If ``out_dir`` is empty, exists and is not a folder, holds one of :data:`OUTPUT_NAMES` as a folder,
-        or its parent does not exist; or if the vehicle is refused
-        (:func:`railride.response.accepted_vehicle`).
+        If ``out_dir`` is empty, exists and is not a folder, holds one of :data:`OUTPUT_NAMES` as a folder (or,
+        without ``images``, any PNG or PDF of :data:`OUTPUT_NAMES`), or its parent does not exist; or if the
+        vehicle is refused (:func:`railride.response.accepted_vehicle`).
     TypeError
         If ``vehicle`` is not a :class:`~railride.Vehicle`, ``out_dir`` not a path, or ``images`` or ``progress``
         not a bool.

@@ -93,6 +93,15 @@ def test_data_only_writes_every_csv_and_markdown_file_and_no_image(other_run):
     assert sorted(DATA_NAMES) == sorted(n for n in OUTPUT_NAMES if not n.endswith((".png", ".pdf")))
 
 
+def test_data_only_refuses_a_folder_holding_an_earlier_exports_images_before_any_work(tmp_path):
+    out = tmp_path / "out"
+    out.mkdir()
+    (out / "fig07.pdf").write_bytes(b"%PDF")  # beside new CSVs it would show another vehicle's velocities
+    with pytest.raises(ValueError, match=r"holds fig07\.pdf of an earlier export.*--data-only"):
+        reproduce_all(out, images=False, progress=False)
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["out"] and [p.name for p in out.iterdir()] == ["fig07.pdf"]
+
+
 def test_reproduce_refuses_an_images_flag_that_is_not_a_bool_before_writing(tmp_path):
     with pytest.raises(TypeError, match="images"):
         reproduce_all(tmp_path / "out", images="no", progress=False)
