@@ -82,24 +82,24 @@ def _writers(vehicle: Vehicle, images: bool = True) -> list[Callable[[Path], lis
 
         def write(out: Path) -> list[Path]:
             data = evidence.compute(item.data)
-            if not images:
-                _file(out / f"{key}.csv", lambda p: write_csv(data.columns(), p))
-                return [out / f"{key}.csv"]
-            # drawn into memory first: a failing disk then fails in our write (an OSError naming the file),
-            # not inside a backend that may hide it
-            png, pdf = io.BytesIO(), io.BytesIO()
-            with house_style():
-                fig = item.plot(data)
-                fig.savefig(png, format="png", dpi=150, metadata={"Software": None})
-                # the PDF keeps the PNG's layout: no layout engine left, so savefig neither solves it again nor
-                # draws the figure once more to prepare it (half a second a figure)
-                fig.set_layout_engine(None)
-                fig.savefig(pdf, format="pdf", metadata={"CreationDate": None, "Producer": None, "Creator": None})
-                plt.close(fig)
-            paths = [out / f"{key}.png", out / f"{key}.pdf", out / f"{key}.csv"]
-            _file(paths[0], lambda p: p.write_bytes(png.getvalue()))
-            _file(paths[1], lambda p: p.write_bytes(pdf.getvalue()))
-            _file(paths[2], lambda p: write_csv(data.columns(), p))
+            paths = []
+            if images:
+                # drawn into memory first: a failing disk then fails in our write (an OSError naming the file),
+                # not inside a backend that may hide it
+                png, pdf = io.BytesIO(), io.BytesIO()
+                with house_style():
+                    fig = item.plot(data)
+                    fig.savefig(png, format="png", dpi=150, metadata={"Software": None})
+                    # the PDF keeps the PNG's layout: no layout engine left, so savefig neither solves it again nor
+                    # draws the figure once more to prepare it (half a second a figure)
+                    fig.set_layout_engine(None)
+                    fig.savefig(pdf, format="pdf", metadata={"CreationDate": None, "Producer": None, "Creator": None})
+                    plt.close(fig)
+                for image, ext in ((png, "png"), (pdf, "pdf")):
+                    paths.append(out / f"{key}.{ext}")
+                    _file(paths[-1], lambda p, image=image: p.write_bytes(image.getvalue()))
+            paths.append(out / f"{key}.csv")
+            _file(paths[-1], lambda p: write_csv(data.columns(), p))
             return paths
 
         return write

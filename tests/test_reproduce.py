@@ -3,10 +3,10 @@
 ``reproduce`` runs twice per session (module fixtures; tests/conftest.py puts this module in the xdist group of
 Table 1's shared Evidence): once for Table 1, as ``--json``, and once for another vehicle with ``--data-only`` (the
 CSV and Markdown files: every paper figure is drawn for another vehicle by the chapters' re-runs,
-tests/test_rerun.py, with the same plot functions). The values in its CSV
-files are checked against the library's own functions called here (``comfort_index``, ``acceleration_psd``,
-``weighting_gain``, ``filtering_velocities``, the vehicle's fields, ``claims.evaluate``), and every CSV and Markdown
-file against the same data computed again in this process, byte for byte.
+tests/test_rerun.py, with the same plot functions). The values in its CSV files are checked against the library's
+own functions called here (``comfort_index``, ``acceleration_psd``, ``weighting_gain``, ``filtering_velocities``, the
+vehicle's fields, ``claims.evaluate``), and every CSV and Markdown file against the same data computed again in this
+process, byte for byte.
 """
 
 from __future__ import annotations
