@@ -65,6 +65,7 @@ def first_free_free_root() -> float:
     Examples
     --------
     >>> import numpy as np
+    >>> from railride import first_free_free_root
     >>> bl = first_free_free_root()
     >>> round(bl, 4), bool(abs(np.cos(bl) * np.cosh(bl) - 1) < 1e-10)
     (4.73, True)
@@ -141,6 +142,7 @@ def mode_shape(vehicle: Beam, x: ArrayLike) -> NDArray[np.float64]:
     Examples
     --------
     >>> import railride as rr
+    >>> from railride import mode_shape
     >>> mode_shape(rr.PAPER_VEHICLE, [0.0, 13.0, 26.0]).round(3)  # ends and centre of the 26 m carbody
     array([-2.036,  1.237, -2.036])
     """
@@ -177,6 +179,7 @@ def mode_slope(vehicle: Beam, x: ArrayLike) -> NDArray[np.float64]:
     Examples
     --------
     >>> import railride as rr
+    >>> from railride import mode_slope
     >>> mode_slope(rr.PAPER_VEHICLE, [0.0, 13.0, 26.0]).round(3) + 0.0  # flat at the centre (symmetric mode)
     array([ 0.364,  0.   , -0.364])
     """
@@ -213,6 +216,7 @@ def modal_mass(vehicle: Beam, n_points: int = 2001) -> float:
     Examples
     --------
     >>> import railride as rr
+    >>> from railride import modal_mass
     >>> v = rr.PAPER_VEHICLE
     >>> round(modal_mass(v) / v.carbody_mass, 4)  # (1/L) ∫ X_c² dx for the shape normalised as eq. (8)
     1.0359
@@ -249,6 +253,7 @@ def bending_frequency(vehicle: Beam) -> float:
     Examples
     --------
     >>> import railride as rr
+    >>> from railride import bending_frequency
     >>> round(bending_frequency(rr.PAPER_VEHICLE), 2)  # Table 1's EI: the paper's 8 Hz
     8.0
     """
@@ -283,6 +288,7 @@ def bending_stiffness_for(vehicle: Beam, f_hz: float) -> float:
     Examples
     --------
     >>> import railride as rr
+    >>> from railride import bending_frequency, bending_stiffness_for
     >>> ei = bending_stiffness_for(rr.PAPER_VEHICLE, 10.0)
     >>> f"{ei:.3e}", round(bending_frequency(rr.PAPER_VEHICLE.replace(bending_stiffness=ei)), 6)
     ('4.713e+09', 10.0)

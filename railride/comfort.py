@@ -140,6 +140,7 @@ def comfort_grid(
 
     Examples
     --------
+    >>> from railride import comfort_grid
     >>> f = comfort_grid()
     >>> float(f[0]), float(f[-1]), f.size, bool(10.0 in f)
     (0.5, 20.0, 489, True)
@@ -275,6 +276,7 @@ def comfort_index(
     Examples
     --------
     >>> import railride as rr
+    >>> from railride import comfort_grid, comfort_index
     >>> ci = comfort_index(rr.PAPER_VEHICLE, 250.0, "low")
     >>> print(f"C {ci.C:.2f}, B1 {ci.B1:.2f}, B2 {ci.B2:.2f}")
     C 1.92, B1 1.86, B2 2.02
@@ -409,6 +411,7 @@ def comfort_category(n_mv: float) -> str:
 
     Examples
     --------
+    >>> from railride import comfort_category
     >>> comfort_category(0.8), comfort_category(1.92), comfort_category(2.0)
     ('very comfortable', 'comfortable', 'medium')
     """
@@ -437,6 +440,7 @@ class BandEdgeMode:
 
     Examples
     --------
+    >>> from railride import BandEdgeMode
     >>> BandEdgeMode("C", "carbody bending", 10.09, 10.0, 0.78).edge_hz
     10.0
     """
@@ -453,6 +457,7 @@ class BandEdgeMode:
 
         Examples
         --------
+        >>> from railride import BandEdgeMode
         >>> print(BandEdgeMode("C", "carbody bending", 10.09, 10.0, 0.78).text)  # doctest: +ELLIPSIS
         the coupled bending mode (10.09 Hz) lies within its half-power width (0.78 Hz) of the 10 Hz edge of ...
         """
@@ -496,6 +501,7 @@ def modes_near_band_edges(
     Examples
     --------
     >>> import railride as rr
+    >>> from railride import modes_near_band_edges
     >>> modes_near_band_edges(rr.PAPER_VEHICLE)  # Table 1: every carbody mode clear of the band edges
     []
     >>> light = rr.PAPER_VEHICLE.replace(carbody_mass=28e3, carbody_inertia=1.61e6, bending_stiffness=3.8813e9)

@@ -111,6 +111,7 @@ def filtering_velocities(vehicle: Vehicle, f_hz: float, n_max: int = 15) -> tupl
     Examples
     --------
     >>> import railride as rr
+    >>> from railride import filtering_velocities
     >>> for fam in filtering_velocities(rr.PAPER_VEHICLE, 1.17, n_max=2):
     ...     print(fam.equation, fam.wheelbase, fam.speed_kmh.round(1))
     28 bogie [21.6  7.2  4.3]
@@ -420,6 +421,7 @@ class FilteringFrequencies:
     Examples
     --------
     >>> import railride as rr
+    >>> from railride.geometric import filtering_frequencies
     >>> fam = filtering_frequencies(rr.PAPER_VEHICLE, 160.0, f_max_hz=10.0)[0]
     >>> fam.equation, fam.n.tolist(), fam.f_hz.round(2).tolist()  # V / (4 a_b) times 1, 3, ...
     (28, [0], [8.68])
@@ -467,6 +469,7 @@ def filtering_frequencies(
     Examples
     --------
     >>> import railride as rr
+    >>> from railride.geometric import filtering_frequencies
     >>> for fam in filtering_frequencies(rr.PAPER_VEHICLE, 250.0, f_max_hz=6.0):  # 2 a_c = 19 m, 2 a_b = 2.56 m
     ...     print(fam.equation, fam.f_hz.round(2))
     28 []

@@ -193,6 +193,7 @@ def natural_frequencies(vehicle: Vehicle) -> dict[str, float]:
     Examples
     --------
     >>> import railride as rr
+    >>> from railride import natural_frequencies
     >>> fn = natural_frequencies(rr.PAPER_VEHICLE)
     >>> round(fn["carbody bounce"], 3), round(fn["carbody pitch"], 3), round(fn["carbody bending"], 3)
     (1.175, 1.532, 8.088)

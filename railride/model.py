@@ -104,6 +104,7 @@ def system_matrices(vehicle: Vehicle) -> SystemMatrices:
     --------
     >>> import numpy as np
     >>> import railride as rr
+    >>> from railride import system_matrices
     >>> s = system_matrices(rr.PAPER_VEHICLE)
     >>> bool(np.allclose(s.K, s.K.T)), bool(np.all(np.linalg.eigvalsh(s.K) > 0))
     (True, True)

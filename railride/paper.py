@@ -253,6 +253,7 @@ def printed_value(claim_id: str) -> float:
 
     Examples
     --------
+    >>> from railride.paper import printed_value
     >>> printed_value("v-bogie-rigid-max")
     30.0
     """

@@ -343,6 +343,7 @@ def point_transfer(vehicle: Vehicle, f_hz: ArrayLike) -> PointTransfer:
     Examples
     --------
     >>> import railride as rr
+    >>> from railride import point_transfer
     >>> t = point_transfer(rr.PAPER_VEHICLE, rr.comfort_grid())
     >>> t.f_hz[0], t.f_hz[-1], t.h.shape
     (np.float64(0.5), np.float64(20.0), (3, 4, 489))
@@ -449,6 +450,7 @@ def acceleration_psd(transfer: PointTransfer, speed_kmh: ArrayLike, track: str =
     Examples
     --------
     >>> import railride as rr
+    >>> from railride import acceleration_psd
     >>> t = rr.point_transfer(rr.PAPER_VEHICLE, [1.0, 2.0, 4.0])
     >>> acceleration_psd(t, [200.0, 250.0]).shape
     (2, 3, 3)
@@ -867,6 +869,7 @@ def rms_acceleration(
     Examples
     --------
     >>> import railride as rr
+    >>> from railride import rms_acceleration
     >>> t = rr.point_transfer(rr.PAPER_VEHICLE, rr.comfort_grid())
     >>> rms_acceleration(t, 250.0).round(3)  # 0.5–20 Hz
     array([0.236, 0.346, 0.425])

@@ -87,6 +87,7 @@ def comfort_sweep(
     Examples
     --------
     >>> import railride as rr
+    >>> from railride import comfort_sweep
     >>> s = comfort_sweep(rr.PAPER_VEHICLE, "bending_damping_ratio", [0.01, 0.03])
     >>> bool(s.n_mv[0, 0] > s.n_mv[1, 0])  # more structural damping, less response at the centre
     True

@@ -79,6 +79,7 @@ def spatial_psd(wavenumber: ArrayLike, track: str = "low") -> NDArray[np.float64
     Examples
     --------
     >>> import numpy as np
+    >>> from railride import spatial_psd
     >>> s = spatial_psd([0.1, 1.0])
     >>> bool(s[0] > s[1])  # the irregularity falls off with the wavenumber
     True
@@ -142,6 +143,7 @@ def track_psd(f_hz: ArrayLike, speed_kmh: ArrayLike, track: str = "low") -> NDAr
 
     Examples
     --------
+    >>> from railride import track_psd
     >>> track_psd([1.0, 2.0, 4.0], [100.0, 200.0]).shape
     (2, 3)
     >>> print(f"{track_psd(1.0, 250.0)[0]:.3e}")

@@ -167,6 +167,7 @@ def parameter_ranges_columns() -> dict[str, list[str]]:
 
     Examples
     --------
+    >>> from railride import parameter_ranges_columns
     >>> cols = parameter_ranges_columns()
     >>> cols["field"][0], cols["lowest"][0], cols["highest"][0], cols["unit"][0]
     ('carbody_mass', '5000', '200000', 'kg')
@@ -620,6 +621,7 @@ def vehicle_from_file(path: str | Path, base: Vehicle = PAPER_VEHICLE) -> Vehicl
     Examples
     --------
     >>> import pathlib, tempfile
+    >>> from railride import vehicle_from_file
     >>> with tempfile.TemporaryDirectory() as tmp:
     ...     path = pathlib.Path(tmp, "stiffer.json")
     ...     _ = path.write_text('{"primary_vertical_stiffness": 3.0e6}', encoding="utf-8")

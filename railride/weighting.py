@@ -80,6 +80,8 @@ class WeightingConstants:
 
     Examples
     --------
+    >>> from railride import EN12299_WB, WeightingConstants
+    >>> from railride.weighting import EN12299_WD
     >>> WeightingConstants().lowpass_q == EN12299_WB.q1
     True
     >>> EN12299_WD.has_step, EN12299_WB.has_step
@@ -114,6 +116,7 @@ class WeightingConstants:
 
         Examples
         --------
+        >>> from railride import EN12299_WB
         >>> EN12299_WB.has_step
         True
         """
@@ -126,6 +129,8 @@ class WeightingConstants:
         Examples
         --------
         >>> import dataclasses
+        >>> from railride import EN12299_WB
+        >>> from railride.weighting import PAPER_LITERAL_WB
         >>> EN12299_WB.lowpass_q, PAPER_LITERAL_WB.lowpass_q
         (0.71, 0.63)
         >>> dataclasses.replace(EN12299_WB, q1=0.5).lowpass_q  # unset: it follows q1
@@ -193,6 +198,7 @@ def weighting_wa(c: WeightingConstants = EN12299_WB) -> signal.TransferFunction:
 
     Examples
     --------
+    >>> from railride import weighting_wa
     >>> wa = weighting_wa()
     >>> len(wa.poles)
     4
@@ -214,6 +220,7 @@ def weighting_wb(c: WeightingConstants = EN12299_WB) -> signal.TransferFunction:
 
     Examples
     --------
+    >>> from railride import weighting_gain
     >>> round(float(weighting_gain(1e-4, "b")), 6)
     0.4
     """
@@ -234,6 +241,7 @@ def weighting_wab(c: WeightingConstants = EN12299_WB) -> signal.TransferFunction
 
     Examples
     --------
+    >>> from railride import weighting_wab
     >>> len(weighting_wab().poles)
     8
     """
@@ -297,6 +305,8 @@ def weighting_gain(f_hz: ArrayLike, which: str = "ab", c: WeightingConstants = E
 
     Examples
     --------
+    >>> from railride import weighting_gain
+    >>> from railride.weighting import PAPER_LITERAL_WB
     >>> round(float(weighting_gain(100.0, "a", PAPER_LITERAL_WB)), 3)  # a low-pass has gain Q at its corner
     0.63
     """

@@ -257,7 +257,7 @@ def tolerance(c: Claim, finding: Finding, paper_vehicle: bool) -> float:
 
     Examples
     --------
-    >>> from railride.claims import get_claim
+    >>> from railride.claims import Finding, get_claim, tolerance
     >>> round(tolerance(get_claim("n-mv-c-250"), Finding(1.92, spread=(1.90, 1.95)), True), 4)
     0.0183
     """
@@ -311,6 +311,7 @@ class Finding:
 
     Examples
     --------
+    >>> from railride.claims import Finding
     >>> Finding(46.3, "eq. (31), n = 2").value
     46.3
     """
@@ -534,7 +535,7 @@ def judge(c: Claim, finding: Finding, paper_vehicle: bool) -> Verdict:
 
     Examples
     --------
-    >>> from railride.claims import get_claim
+    >>> from railride.claims import Finding, get_claim, judge
     >>> c = get_claim("v-bogie-rigid-max")
     >>> judge(c, Finding(28.0), True).status, judge(c, Finding(31.0), True).status
     ('holds', 'does not hold')

@@ -78,16 +78,7 @@ def wab_sensitive_band(ev: Evidence, *, threshold: float = LEVEL_DB) -> Finding:
     16 Hz). Each is judged with EN 12299's ``W_a`` and, where that changes its verdict, with eq. (20) as printed.
     The value is the lowest gain within 4–16 Hz relative to the maximum [dB].
 
-    Parameters
-    ----------
-    ev : Evidence
-        Not used: the weighting is the same for every vehicle.
-    threshold : float
-        The level [dB] (:data:`LEVEL_DB` by default).
-
-    Returns
-    -------
-    Finding
+    ``threshold`` is the level [dB] (:data:`LEVEL_DB` by default).
     """
     level = float(threshold)
     std, lit = sensitive_band(level), sensitive_band(level, printed_weighting())
@@ -119,17 +110,7 @@ def wab_sensitive_band(ev: Evidence, *, threshold: float = LEVEL_DB) -> Finding:
 
 @claim("wab-constants-en12299")
 def wab_constants_en12299(ev: Evidence) -> Finding:
-    """Whether every constant printed with eqs. (20)–(21) is EN 12299's (:data:`railride.EN12299_WB`).
-
-    Parameters
-    ----------
-    ev : Evidence
-        Not used: the weighting is the same for every vehicle.
-
-    Returns
-    -------
-    Finding
-    """
+    """Whether every constant printed with eqs. (20)–(21) is EN 12299's (:data:`railride.EN12299_WB`)."""
     differ = [n for n, v in PRINTED_CONSTANTS.items() if not math.isclose(v, getattr(EN12299_WB, n), rel_tol=1e-12)]
     detail = f"{len(PRINTED_CONSTANTS) - len(differ)} of {len(PRINTED_CONSTANTS)} printed constants equal EN 12299's"
     if differ:
@@ -141,17 +122,7 @@ def wab_constants_en12299(ev: Evidence) -> Finding:
 
 @claim("wab-constants-complete")
 def wab_constants_complete(ev: Evidence) -> Finding:
-    """Whether the paper prints every constant eqs. (20)–(21) use.
-
-    Parameters
-    ----------
-    ev : Evidence
-        Not used: the weighting is the same for every vehicle.
-
-    Returns
-    -------
-    Finding
-    """
+    """Whether the paper prints every constant eqs. (20)–(21) use."""
     missing = [(n, eq) for eq, names in USED_CONSTANTS.items() for n in names if n not in PRINTED_CONSTANTS]
     if not missing:
         return Finding(None, "every constant of eqs. (20)–(21) is printed", True)
@@ -171,15 +142,6 @@ def wa_lowpass_q(ev: Evidence) -> Finding:
     ``Q_1`` = 0.71 in both band-limiting factors. The claim holds if the two gains agree, at every frequency of
     Fig. 2, within what rounding ``Q_1`` to its printed digits can change (half a unit of its last digit, the one
     tolerance rule of the claims).
-
-    Parameters
-    ----------
-    ev : Evidence
-        Not used: the weighting is the same for every vehicle.
-
-    Returns
-    -------
-    Finding
     """
     from dataclasses import replace
 
@@ -220,15 +182,6 @@ def a95_gaussian(ev: Evidence) -> Finding:
     """EN 12299's ``a_95`` over the rms at 250 km/h, the largest of C, B1 and B2 (the Gaussian shortcut: 1.645).
 
     Computed with EN 12299's ``W_a`` and with eq. (20) as printed, two readings judged alike.
-
-    Parameters
-    ----------
-    ev : Evidence
-        The vehicle and its track.
-
-    Returns
-    -------
-    Finding
     """
     from railride.formatting import percent
     from railride.paper import printed_value

@@ -113,17 +113,7 @@ def _kmh(value: float | None, digits: int = 3) -> str:
 
 @claim("v-bogie-rigid-max")
 def bogie_rigid_max(ev: Evidence) -> Finding:
-    """Largest bogie-wheelbase filtering velocity (eqs. 28–29) at the bounce and pitch frequencies [km/h].
-
-    Parameters
-    ----------
-    ev : Evidence
-        The vehicle and what is computed for it.
-
-    Returns
-    -------
-    Finding
-    """
+    """Largest bogie-wheelbase filtering velocity (eqs. 28–29) at the bounce and pitch frequencies [km/h]."""
     values = {}
     for mode in ("bounce", "pitch"):
         for eq in (28, 29):
@@ -137,15 +127,7 @@ def bogie_bending_second(ev: Evidence) -> Finding:
     """Largest bogie-wheelbase velocity at the bending frequency, the largest of each equation (each diagram of
     Fig. 7) set aside [km/h].
 
-    Parameters
-    ----------
-    ev : Evidence
-        The vehicle and what is computed for it.
-
-    Returns
-    -------
-    Finding
-        With the facts ``v29`` (the largest of eq. 29, set aside) and ``v`` for the note.
+    With the facts ``v29`` (the largest of eq. 29, set aside) and ``v`` for the note.
     """
     f = ev.frequencies()["bending"]
     rest = {eq: float(_speeds(ev, f, eq)[1]) for eq in (28, 29)}
@@ -157,17 +139,7 @@ def bogie_bending_second(ev: Evidence) -> Finding:
 
 @claim("v-eq30-bounce")
 def eq30_bounce(ev: Evidence) -> Finding:
-    """Eq. (30) at the bounce frequency, its largest set aside: ``4 a_c f / 3`` [km/h].
-
-    Parameters
-    ----------
-    ev : Evidence
-        The vehicle and what is computed for it.
-
-    Returns
-    -------
-    Finding
-    """
+    """Eq. (30) at the bounce frequency, its largest set aside: ``4 a_c f / 3`` [km/h]."""
     return _second(ev, "bounce", 30)
 
 
@@ -176,15 +148,7 @@ def eq30_pitch(ev: Evidence) -> Finding:
     """Eq. (30) at the pitch frequency, its largest set aside, ``4 a_c f / 3`` [km/h]; for Table 1 at the 1.53 Hz of
     Figs. 7–8 and, a second reading, at the 1.46 Hz the sentence prints.
 
-    Parameters
-    ----------
-    ev : Evidence
-        The vehicle and what is computed for it.
-
-    Returns
-    -------
-    Finding
-        With the facts ``f_fig``, ``v_fig`` (and ``f_text``, ``v_text``) for the note.
+    With the facts ``f_fig``, ``v_fig`` (and ``f_text``, ``v_text``) for the note.
     """
     return _at_pitch(ev, 30)
 
@@ -193,15 +157,7 @@ def eq30_pitch(ev: Evidence) -> Finding:
 def eq31_bounce(ev: Evidence) -> Finding:
     """Eq. (31) at the bounce frequency, its largest set aside: ``a_c f`` [km/h].
 
-    Parameters
-    ----------
-    ev : Evidence
-        The vehicle and what is computed for it.
-
-    Returns
-    -------
-    Finding
-        With the facts ``v`` (four digits) and ``f`` for the note.
+    With the facts ``v`` (four digits) and ``f`` for the note.
     """
     found = _second(ev, "bounce", 31)
     return replace(found, facts={"v": _kmh(found.value, 4), "f": formatting.sig(ev.frequencies()["bounce"], 3)})
@@ -211,48 +167,20 @@ def eq31_bounce(ev: Evidence) -> Finding:
 def eq31_pitch(ev: Evidence) -> Finding:
     """Eq. (31) at the pitch frequency, its largest set aside, ``a_c f`` [km/h]; for Table 1 at 1.53 and 1.46 Hz.
 
-    Parameters
-    ----------
-    ev : Evidence
-        The vehicle and what is computed for it.
-
-    Returns
-    -------
-    Finding
-        With the facts ``f_fig``, ``v_fig`` (and ``f_text``, ``v_text``) for the note.
+    With the facts ``f_fig``, ``v_fig`` (and ``f_text``, ``v_text``) for the note.
     """
     return _at_pitch(ev, 31)
 
 
 @claim("v-eq30-bending")
 def eq30_bending(ev: Evidence) -> Finding:
-    """Eq. (30) at the bending frequency, its largest set aside [km/h].
-
-    Parameters
-    ----------
-    ev : Evidence
-        The vehicle and what is computed for it.
-
-    Returns
-    -------
-    Finding
-    """
+    """Eq. (30) at the bending frequency, its largest set aside [km/h]."""
     return _second(ev, "bending", 30)
 
 
 @claim("v-eq31-bending")
 def eq31_bending(ev: Evidence) -> Finding:
-    """Eq. (31) at the bending frequency, its largest set aside [km/h].
-
-    Parameters
-    ----------
-    ev : Evidence
-        The vehicle and what is computed for it.
-
-    Returns
-    -------
-    Finding
-    """
+    """Eq. (31) at the bending frequency, its largest set aside [km/h]."""
     return _second(ev, "bending", 31)
 
 
@@ -275,15 +203,6 @@ def share_rigid_below_20(ev: Evidence) -> Finding:
 
     Read with every velocity and with each family's largest set aside, and for Table 1 at both pitch frequencies
     of the paragraph (1.53 and 1.46 Hz).
-
-    Parameters
-    ----------
-    ev : Evidence
-        The vehicle and what is computed for it.
-
-    Returns
-    -------
-    Finding
     """
     bounce = ev.frequencies()["bounce"]
     found = []
@@ -298,15 +217,6 @@ def share_rigid_below_20(ev: Evidence) -> Finding:
 def share_bending_below_150(ev: Evidence) -> Finding:
     """Share of the carbody-wheelbase velocities at the bending frequency at most 150 km/h, every velocity and each
     family's largest set aside.
-
-    Parameters
-    ----------
-    ev : Evidence
-        The vehicle and what is computed for it.
-
-    Returns
-    -------
-    Finding
     """
     shares = _share(ev, (ev.frequencies()["bending"],), BENDING_MOST_KMH, np.less_equal, "at most")
     return _read(list(zip(_SETS, shares, strict=True)))
@@ -346,15 +256,7 @@ def filtered_motions(ev: Evidence) -> Finding:
     is read with the label of the caption of Fig. 8(b) (the errata) and with the one the text prints (that of
     eq. 30). Pure kinematics: the verdict is the same for any wheelset geometry.
 
-    Parameters
-    ----------
-    ev : Evidence
-        The vehicle and what is computed for it.
-
-    Returns
-    -------
-    Finding
-        With the fact ``left`` (the largest motion left that the printed label says is filtered) for the note.
+    With the fact ``left`` (the largest motion left that the printed label says is filtered) for the note.
     """
     cols = ev.compute(filtering_check, ev.frequencies()["bounce"], N_MAX)
     errata, printed = _motions_check(cols, FILTERED_MOTIONS), _motions_check(cols, PRINTED_FILTERED_MOTIONS)
@@ -387,17 +289,8 @@ def rigid_filtering_low(ev: Evidence, *, threshold: float = LOW_SPEED_KMH) -> Fi
     Read with each carbody family's largest set aside (the section's analysis, which its conclusion summarises)
     and with every velocity (the paper's Conclusions repeat the sentence without the analysis).
 
-    Parameters
-    ----------
-    ev : Evidence
-        The vehicle and what is computed for it.
-    threshold : float
-        The largest speed called low [km/h] (ours: ``low-speed`` of ``data/claims/thresholds.toml``).
-
-    Returns
-    -------
-    Finding
-        With the facts ``aside``, ``every`` (the largest velocity of each reading) and ``where`` for the note.
+    ``threshold`` is the largest speed called low [km/h] (ours: ``low-speed`` of ``data/claims/thresholds.toml``).
+    With the facts ``aside``, ``every`` (the largest velocity of each reading) and ``where`` for the note.
     """
     found = [(name, _top(ev, ("bounce", "pitch"), aside)) for aside, name in ((True, _ASIDE), (False, _SETS[0]))]
     found = [(name, replace(f, holds=f.value <= threshold)) for name, f in found]
@@ -412,16 +305,7 @@ def bending_filtering_high(ev: Evidence, *, threshold: float = HIGH_SPEED_KMH) -
 
     Read with each carbody family's largest set aside (the section's analysis) and with every velocity.
 
-    Parameters
-    ----------
-    ev : Evidence
-        The vehicle and what is computed for it.
-    threshold : float
-        The smallest speed called high [km/h] (ours: ``high-speed`` of ``data/claims/thresholds.toml``).
-
-    Returns
-    -------
-    Finding
+    ``threshold`` is the smallest speed called high [km/h] (ours: ``high-speed`` of ``data/claims/thresholds.toml``).
     """
     found = [(name, _top(ev, ("bending",), aside)) for aside, name in ((True, _ASIDE), (False, _SETS[0]))]
     return _read([(name, replace(f, holds=f.value >= threshold)) for name, f in found])

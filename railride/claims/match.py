@@ -59,6 +59,7 @@ def copy_band(
     Examples
     --------
     >>> import railride as rr
+    >>> from railride.claims.match import copy_band
     >>> round(copy_band(rr.PAPER_VEHICLE, [1.17], 2.0, (20.0, 250.0)), 4)  # 2 km/h over eq. (30), n = 0: 160 km/h
     0.0125
     """

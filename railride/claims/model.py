@@ -83,15 +83,6 @@ def comfort_modes(ev: Evidence) -> Finding:
     point (:data:`COMFORT_BAND_HZ`, above the bogies) and the band of every
     point (:data:`COMMON_BAND_HZ`, the centre's). The value is the smallest of
     the seven energy shares.
-
-    Parameters
-    ----------
-    ev : Evidence
-        The vehicle and what is computed for it.
-
-    Returns
-    -------
-    Finding
     """
     found = ev.compute(modes)
     weakest = min(found, key=lambda m: m.energy_share)
@@ -140,15 +131,6 @@ def eq17_symmetric(ev: Evidence) -> Finding:
     (:data:`~railride.results.model.EQ14_READINGS`); the finding also says whether, with the errata, the same
     term-by-term assembly equals the energy assembly of :func:`railride.system_matrices` (to rounding,
     :data:`SYMMETRY_RTOL`).
-
-    Parameters
-    ----------
-    ev : Evidence
-        The vehicle and what is computed for it.
-
-    Returns
-    -------
-    Finding
     """
     own, both = (_symmetry_finding(ev, key) for key in EQ14_READINGS)
     energy = ev.compute(system_matrices)
@@ -172,49 +154,19 @@ def eq17_symmetric(ev: Evidence) -> Finding:
 # --------------------------------------------------------------------------- the carbody frequencies
 @claim("f-bounce")
 def f_bounce(ev: Evidence) -> Finding:
-    """The carbody bounce frequency of the coupled vehicle (eq. 17) [Hz].
-
-    Parameters
-    ----------
-    ev : Evidence
-        The vehicle and what is computed for it.
-
-    Returns
-    -------
-    Finding
-    """
+    """The carbody bounce frequency of the coupled vehicle (eq. 17) [Hz]."""
     return Finding(_mode(ev, "carbody bounce"))
 
 
 @claim("f-pitch")
 def f_pitch(ev: Evidence) -> Finding:
-    """The carbody pitch frequency of the coupled vehicle (eq. 17) [Hz].
-
-    Parameters
-    ----------
-    ev : Evidence
-        The vehicle and what is computed for it.
-
-    Returns
-    -------
-    Finding
-    """
+    """The carbody pitch frequency of the coupled vehicle (eq. 17) [Hz]."""
     return Finding(_mode(ev, "carbody pitch"))
 
 
 @claim("f-bending-beam")
 def f_bending_beam(ev: Evidence) -> Finding:
-    """The first bending frequency of the free–free carbody beam, eq. (9) with the vehicle's EI [Hz].
-
-    Parameters
-    ----------
-    ev : Evidence
-        The vehicle and what is computed for it.
-
-    Returns
-    -------
-    Finding
-    """
+    """The first bending frequency of the free–free carbody beam, eq. (9) with the vehicle's EI [Hz]."""
     ei = formatting.sig(ev.vehicle.bending_stiffness, 3)
     return Finding(float(ev.compute(bending_frequency)), f"the free–free beam of eq. (9) with EI = {ei} N m2")
 
@@ -223,15 +175,7 @@ def f_bending_beam(ev: Evidence) -> Finding:
 def f_bending_vehicle(ev: Evidence) -> Finding:
     """The coupled bending mode of the vehicle on its suspension (eq. 17) [Hz].
 
-    Parameters
-    ----------
-    ev : Evidence
-        The vehicle and what is computed for it.
-
-    Returns
-    -------
-    Finding
-        With how far it lies from the free–free beam's frequency (eq. 9).
+    With how far it lies from the free–free beam's frequency (eq. 9).
     """
     f_vehicle, f_beam = _mode(ev, "carbody bending"), float(ev.compute(bending_frequency))
     shift, beam = formatting.percent(f_vehicle / f_beam - 1, 1), formatting.sig(f_beam, 4)
@@ -277,15 +221,6 @@ def _ei(ev: Evidence, f_hz: float) -> Finding:
 def ei_7hz(ev: Evidence) -> Finding:
     """The bending stiffness EI that puts the bending frequency at 7 Hz: the free–free beam's (eq. 9) and, the
     other reading, the coupled bending mode's (eq. 17) [N m²].
-
-    Parameters
-    ----------
-    ev : Evidence
-        The vehicle and what is computed for it.
-
-    Returns
-    -------
-    Finding
     """
     return _ei(ev, 7.0)
 
@@ -294,14 +229,5 @@ def ei_7hz(ev: Evidence) -> Finding:
 def ei_10hz(ev: Evidence) -> Finding:
     """The bending stiffness EI that puts the bending frequency at 10 Hz: the free–free beam's (eq. 9) and, the
     other reading, the coupled bending mode's (eq. 17) [N m²].
-
-    Parameters
-    ----------
-    ev : Evidence
-        The vehicle and what is computed for it.
-
-    Returns
-    -------
-    Finding
     """
     return _ei(ev, 10.0)

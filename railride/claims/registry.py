@@ -42,6 +42,7 @@ def all_claims() -> tuple[Claim, ...]:
 
     Examples
     --------
+    >>> from railride.claims import all_claims
     >>> [c.id for c in all_claims()][:2]
     ['f-bounce', 'f-pitch']
     """
@@ -99,6 +100,7 @@ def get_claim(claim_id: str) -> Claim:
 
     Examples
     --------
+    >>> from railride.claims import get_claim
     >>> get_claim("n-mv-c-250").paper
     1.91
     """
@@ -129,6 +131,8 @@ def claim_function(claim_id: str) -> Callable[[Evidence], Finding]:
     Examples
     --------
     >>> import railride as rr
+    >>> from railride.claims import claim_function
+    >>> from railride.results import Evidence
     >>> claim_function("f-bounce")(Evidence(rr.PAPER_VEHICLE)).value > 1.1
     True
     """
@@ -187,6 +191,7 @@ def evaluate(
 
     Examples
     --------
+    >>> from railride.claims import evaluate
     >>> [v.status for v in evaluate(ids=["f-bounce", "v-eq30-pitch"])]
     ['holds within the tolerance', 'does not hold']
     """
@@ -244,6 +249,7 @@ def counts(verdicts: Iterable[Verdict]) -> dict[str, int]:
 
     Examples
     --------
+    >>> from railride.claims import counts, evaluate
     >>> counts(evaluate(ids=["f-bounce", "v-eq30-pitch"]))["does not hold"]
     1
     """
@@ -266,6 +272,7 @@ def summary(verdicts: Iterable[Verdict]) -> str:
 
     Examples
     --------
+    >>> from railride.claims import evaluate, summary
     >>> summary(evaluate(ids=["f-bounce", "v-eq30-pitch"]))
     '1 of 2 claims holds (1 within the tolerance); 1 does not'
     >>> import railride as rr
@@ -314,6 +321,7 @@ def columns(verdicts: Iterable[Verdict]) -> dict[str, list[str]]:
 
     Examples
     --------
+    >>> from railride.claims import columns, evaluate
     >>> cols = columns(evaluate(ids=["f-bounce"]))
     >>> cols["ours"], cols["verdict"]
     (['1.175 Hz'], ['holds within the tolerance; +0.4 % from the paper'])
@@ -345,6 +353,7 @@ def records(verdicts: Iterable[Verdict]) -> list[dict[str, Any]]:
 
     Examples
     --------
+    >>> from railride.claims import evaluate, records
     >>> r = records(evaluate(ids=["v-eq30-pitch"]))[0]
     >>> r["status"], r["paper"], round(r["ours"], 1), r["unit"]
     ('does not hold', 65.0, 69.8, 'km/h')
@@ -399,6 +408,7 @@ def text_table(verdicts: Iterable[Verdict], width: int = 100) -> str:
 
     Examples
     --------
+    >>> from railride.claims import evaluate, text_table
     >>> print(text_table(evaluate(ids=["v-eq30-pitch"]), width=72))
     v-eq30-pitch  Eq. (30) at the pitch frequency does not exceed 65 km/h,
                   its largest velocity set aside

@@ -42,8 +42,9 @@ def plot_fig02(data: Fig02Data, *, ax=None):
 
     Examples
     --------
-    >>> from railride.results import fig02_data
     >>> import railride as rr
+    >>> from railride.figures import plot_fig02
+    >>> from railride.results import fig02_data
     >>> fig = plot_fig02(fig02_data(rr.PAPER_VEHICLE))
     >>> len(fig.axes)
     2
@@ -91,8 +92,9 @@ def plot_fig03(data: Fig03Data, *, ax=None):
 
     Examples
     --------
-    >>> from railride.results import fig03_data
     >>> import railride as rr
+    >>> from railride.figures import plot_fig03
+    >>> from railride.results import fig03_data
     >>> fig = plot_fig03(fig03_data(rr.PAPER_VEHICLE))
     >>> fig.axes[0].get_xlabel()
     'frequency f (Hz)'
@@ -143,8 +145,9 @@ def plot_weighted_psd(data: WeightedPsdData, *, ax=None):
 
     Examples
     --------
-    >>> from railride.results import weighted_psd_data
     >>> import railride as rr
+    >>> from railride.figures import plot_weighted_psd
+    >>> from railride.results import weighted_psd_data
     >>> fig = plot_weighted_psd(weighted_psd_data(rr.PAPER_VEHICLE))
     >>> [ax.get_title() for ax in fig.axes]
     ['point C', 'point B1', 'point B2']

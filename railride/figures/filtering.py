@@ -81,6 +81,8 @@ def plot_fig04(data: BogiePlaneData, *, ax=None):
 
     Examples
     --------
+    >>> from railride import PAPER_VEHICLE
+    >>> from railride.figures import plot_fig04
     >>> from railride.results import fig04_data
     >>> fig = plot_fig04(fig04_data(PAPER_VEHICLE))
     >>> [ax.get_title()[:10] for ax in fig.axes]
@@ -145,6 +147,8 @@ def plot_fig05(data: PlaneSketchData, *, ax=None):
 
     Examples
     --------
+    >>> from railride import PAPER_VEHICLE
+    >>> from railride.figures import plot_fig05
     >>> from railride.results import fig05_data
     >>> [ax.get_title() for ax in plot_fig05(fig05_data(PAPER_VEHICLE)).axes]
     ['(a) symmetrical bounce', '(b) antisymmetrical bounce']
@@ -169,6 +173,8 @@ def plot_fig06(data: PlaneSketchData, *, ax=None):
 
     Examples
     --------
+    >>> from railride import PAPER_VEHICLE
+    >>> from railride.figures import plot_fig06
     >>> from railride.results import fig06_data
     >>> [ax.get_title() for ax in plot_fig06(fig06_data(PAPER_VEHICLE)).axes]
     ['(a) symmetrical pitch', '(b) antisymmetrical pitch']
@@ -246,6 +252,8 @@ def plot_fig07(data: FilteringVelocityData, *, ax=None):
 
     Examples
     --------
+    >>> from railride import PAPER_VEHICLE
+    >>> from railride.figures import plot_fig07
     >>> from railride.results import fig07_data
     >>> fig = plot_fig07(fig07_data(PAPER_VEHICLE))
     >>> [ax.get_title("left") for ax in fig.axes]
@@ -271,6 +279,8 @@ def plot_fig08(data: FilteringVelocityData, *, ax=None):
 
     Examples
     --------
+    >>> from railride import PAPER_VEHICLE
+    >>> from railride.figures import plot_fig08
     >>> from railride.results import fig08_data
     >>> fig = plot_fig08(fig08_data(PAPER_VEHICLE))
     >>> fig.axes[0].get_yscale()

@@ -135,6 +135,7 @@ def plot_fig01(data: Fig01Data, *, ax=None):
     Examples
     --------
     >>> import railride as rr
+    >>> from railride.figures import plot_fig01
     >>> from railride.results import fig01_data
     >>> fig = plot_fig01(fig01_data(rr.PAPER_VEHICLE))
     >>> fig.get_size_inches().tolist()
@@ -267,6 +268,7 @@ def plot_mode_shapes(data: ModeShapesData, *, ax=None):
     Examples
     --------
     >>> import railride as rr
+    >>> from railride.figures import plot_mode_shapes
     >>> from railride.results import mode_shapes_data
     >>> fig = plot_mode_shapes(mode_shapes_data(rr.PAPER_VEHICLE))
     >>> len(fig.axes), fig.axes[-1].get_xlabel()
@@ -309,6 +311,7 @@ def plot_track_psd(data: TrackPsdData, *, ax=None):
 
     Examples
     --------
+    >>> from railride.figures import plot_track_psd
     >>> from railride.results import track_psd_data
     >>> fig = plot_track_psd(track_psd_data())
     >>> [ax.get_xlabel() for ax in fig.axes]

@@ -59,6 +59,10 @@ def plot_fig09(data: Fig09Data, *, ax=None):
 
     Examples
     --------
+    >>> import numpy as np
+    >>> import matplotlib.pyplot as plt
+    >>> from railride import PAPER_VEHICLE
+    >>> from railride.figures import plot_fig09
     >>> from railride.results import fig09_data
     >>> fig = plot_fig09(fig09_data(PAPER_VEHICLE, speeds_kmh=[100.0, 200.0], f_hz=np.linspace(0.5, 20.0, 40)))
     >>> [ax.get_title() for ax in fig.axes]
@@ -108,6 +112,10 @@ def plot_fig10(data: Fig10Data, *, ax=None):
 
     Examples
     --------
+    >>> import numpy as np
+    >>> import matplotlib.pyplot as plt
+    >>> from railride import PAPER_VEHICLE
+    >>> from railride.figures import plot_fig10
     >>> from railride.results import fig10_data
     >>> fig = plot_fig10(fig10_data(PAPER_VEHICLE, speeds_kmh=np.linspace(100.0, 200.0, 11)))
     >>> [ax.get_title() for ax in fig.axes]
@@ -167,6 +175,10 @@ def plot_fig11(data: Fig11Data, *, ax=None):
 
     Examples
     --------
+    >>> import numpy as np
+    >>> import matplotlib.pyplot as plt
+    >>> from railride import PAPER_VEHICLE
+    >>> from railride.figures import plot_fig11
     >>> from railride.results import fig11_data
     >>> d = fig11_data(PAPER_VEHICLE, bending_hz=[7.0, 10.0], f_hz=np.linspace(4.0, 12.0, 9),
     ...                speeds_kmh=[100.0, 150.0, 200.0])
@@ -215,6 +227,9 @@ def plot_fig12(data: Fig12Data, *, ax=None):
 
     Examples
     --------
+    >>> import matplotlib.pyplot as plt
+    >>> from railride import PAPER_VEHICLE
+    >>> from railride.figures import plot_fig12
     >>> from railride.results import fig12_data
     >>> fig = plot_fig12(fig12_data(PAPER_VEHICLE, speeds_kmh=[100.0, 150.0, 250.0]))
     >>> [t.get_text() for t in fig.axes[0].get_legend().get_texts()]
@@ -255,6 +270,9 @@ def plot_fig13(data: Fig13Data, *, ax=None):
 
     Examples
     --------
+    >>> import matplotlib.pyplot as plt
+    >>> from railride import PAPER_VEHICLE
+    >>> from railride.figures import plot_fig13
     >>> from railride.results import fig13_data
     >>> d = fig13_data(PAPER_VEHICLE, bending_hz=[7.0, 8.0, 10.0], speeds_kmh=[150.0, 250.0],
     ...                cut_speeds_kmh=[150.0, 250.0])
@@ -300,6 +318,10 @@ def plot_nmv_minima(data: Fig13Data, *, ax=None):
 
     Examples
     --------
+    >>> import numpy as np
+    >>> import matplotlib.pyplot as plt
+    >>> from railride import PAPER_VEHICLE
+    >>> from railride.figures import plot_nmv_minima
     >>> from railride.results import fig13_data
     >>> d = fig13_data(PAPER_VEHICLE, bending_hz=[7.0, 8.0], speeds_kmh=np.arange(100.0, 251.0, 10.0))
     >>> fig = plot_nmv_minima(d)

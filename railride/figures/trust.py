@@ -42,9 +42,9 @@ def plot_standard_vs_gaussian(data: StandardSweep, *, ax=None):
 
     Examples
     --------
-    >>> from railride.results import standard_sweep_data
     >>> import railride as rr
-    >>> from railride.figures import trust as ft
+    >>> from railride.figures import plot_standard_vs_gaussian, trust as ft
+    >>> from railride.results import standard_sweep_data
     >>> sw = standard_sweep_data(rr.PAPER_VEHICLE, [100.0, 200.0], n_realisations=10, sections=[1.0, 3.0])
     >>> fig = plot_standard_vs_gaussian(sw)
     >>> len(fig.axes), len(fig.legends)   # one legend, below the panels
@@ -106,9 +106,9 @@ def plot_rms_distribution(data: StandardSweep, speed_kmh: float, point: str = "C
 
     Examples
     --------
-    >>> from railride.results import standard_sweep_data
     >>> import railride as rr
-    >>> from railride.figures import trust as ft
+    >>> from railride.figures import plot_rms_distribution, trust as ft
+    >>> from railride.results import standard_sweep_data
     >>> sw = standard_sweep_data(rr.PAPER_VEHICLE, [100.0, 200.0], n_realisations=10)
     >>> plot_rms_distribution(sw, 200.0, "B2").axes[0].get_title()
     'point B2, 200 km/h, 10 records'
@@ -163,6 +163,7 @@ def plot_rough_share(data: RoughShare, point: str = "C", *, ax=None):
     Examples
     --------
     >>> import railride as rr
+    >>> from railride.figures import plot_rough_share
     >>> from railride.results import trust as rt
     >>> rs = rt.rough_share_data(rr.PAPER_VEHICLE, 200.0, n_realisations=10)
     >>> plot_rough_share(rs).axes[0].get_xlabel()
@@ -213,9 +214,9 @@ def plot_index_comparison(data: IndexComparison, *, ax=None):
 
     Examples
     --------
-    >>> from railride.results import index_comparison_data
     >>> import railride as rr
-    >>> from railride.figures import trust as ft
+    >>> from railride.figures import plot_index_comparison, trust as ft
+    >>> from railride.results import index_comparison_data
     >>> len(plot_index_comparison(index_comparison_data(rr.PAPER_VEHICLE, [100.0, 200.0])).axes)
     2
     """
@@ -275,8 +276,8 @@ def plot_psd_map(data: PsdMap, lines: tuple[FilteringLines, ...], *, equations=(
     Examples
     --------
     >>> import railride as rr
+    >>> from railride.figures import plot_psd_map, trust as ft
     >>> from railride.results import maps
-    >>> from railride.figures import trust as ft
     >>> m = maps.psd_map(rr.PAPER_VEHICLE, [50.0, 100.0], [1.0, 8.0])
     >>> len(plot_psd_map(m, maps.filtering_lines(rr.PAPER_VEHICLE, 3)).axes)   # three panels and a colour bar
     4
@@ -347,8 +348,8 @@ def plot_comfort_bending_map(
     Examples
     --------
     >>> import railride as rr
+    >>> from railride.figures import plot_comfort_bending_map, trust as ft
     >>> from railride.results import maps
-    >>> from railride.figures import trust as ft
     >>> m = maps.comfort_bending_map(rr.PAPER_VEHICLE, [100.0, 110.0, 120.0], [7.5, 8.5])  # 3 panels, 1 colour bar
     >>> len(plot_comfort_bending_map(m, maps.filtering_lines(rr.PAPER_VEHICLE, 3), trend_kmh=None).axes)
     4
@@ -430,6 +431,7 @@ def plot_placebo_distribution(data, *, ax=None) -> PlaceboPlot:
     --------
     >>> import matplotlib.pyplot as plt, railride as rr
     >>> from railride.claims.match import match_claims_data
+    >>> from railride.figures import plot_placebo_distribution
     >>> c = match_claims_data(rr.PAPER_VEHICLE, n_draws=200)
     >>> fig, axes = plt.subplots(1, 2)
     >>> drawn = [plot_placebo_distribution(c.distribution(i), ax=a) for i, a in enumerate(axes)]
@@ -475,6 +477,7 @@ def plot_placebo_distributions(data, *, ax=None):
     --------
     >>> import railride as rr
     >>> from railride.claims.match import match_claims_data
+    >>> from railride.figures import plot_placebo_distributions
     >>> fig = plot_placebo_distributions(match_claims_data(rr.PAPER_VEHICLE, n_draws=200))
     >>> len(fig.axes), fig.axes[0].get_title()
     (5, 'PSD at C, bounce (Fig. 10a): 5 of 5, p = 0.005')

@@ -43,6 +43,7 @@ class Evidence:
     Examples
     --------
     >>> import railride as rr
+    >>> from railride.results import Evidence
     >>> ev = Evidence(rr.PAPER_VEHICLE)
     >>> a = ev.compute(rr.natural_frequencies)
     >>> a is ev.compute(rr.natural_frequencies)  # computed once
@@ -72,6 +73,7 @@ class Evidence:
         Examples
         --------
         >>> import railride as rr
+        >>> from railride.results import Evidence
         >>> Evidence(rr.PAPER_VEHICLE, bending_hz=[8.0, 8.5]).bending_hz_fine
         (8.0, 8.1, 8.2, 8.3, 8.4, 8.5)
         """
@@ -101,6 +103,7 @@ class Evidence:
         Examples
         --------
         >>> import railride as rr
+        >>> from railride.results import Evidence
         >>> ev = Evidence(rr.PAPER_VEHICLE)
         >>> ev.compute(rr.comfort_index, 250.0) is ev.compute(rr.comfort_index, 250.0)
         True
@@ -124,6 +127,7 @@ class Evidence:
         Examples
         --------
         >>> import railride as rr
+        >>> from railride.results import Evidence
         >>> Evidence(rr.PAPER_VEHICLE).frequencies()
         {'bounce': 1.17, 'pitch': 1.53, 'bending': 8.0}
         """

@@ -108,6 +108,7 @@ def fig02_data(vehicle: Vehicle, *, weighting: WeightingConstants = EN12299_WB, 
     Examples
     --------
     >>> import railride as rr
+    >>> from railride.results import fig02_data
     >>> d = fig02_data(rr.PAPER_VEHICLE)
     >>> round(float(d.gain_b[0]), 3)  # W_b starts at its static gain K
     0.4
@@ -186,6 +187,7 @@ def fig03_data(
     Examples
     --------
     >>> import railride as rr
+    >>> from railride.results import fig03_data
     >>> d = fig03_data(rr.PAPER_VEHICLE)
     >>> round(d.peak.f_peak_hz, 1)
     8.4
@@ -346,6 +348,7 @@ def grid_convergence(
     Examples
     --------
     >>> import railride as rr
+    >>> from railride.results import grid_convergence
     >>> g = grid_convergence(rr.PAPER_VEHICLE, [250.0], spacings_hz=[0.08, 0.04])
     >>> bool(g.max_change_pct()[0] < 0.1)
     True
@@ -450,6 +453,7 @@ def weighted_psd_data(
     Examples
     --------
     >>> import railride as rr
+    >>> from railride.results import weighted_psd_data
     >>> d = weighted_psd_data(rr.PAPER_VEHICLE)
     >>> d.psd.shape == (3, d.f_hz.size)
     True
@@ -503,6 +507,7 @@ def printed_weighting() -> WeightingConstants:
 
     Examples
     --------
+    >>> from railride.results import printed_weighting
     >>> printed_weighting().lowpass_q, printed_weighting().q3
     (0.63, 0.8)
     """
@@ -638,6 +643,7 @@ def band_readings(
 
     Examples
     --------
+    >>> from railride.results import band_readings
     >>> [(b.level_db, b.inside, b.edges_near) for b in band_readings((1.0, 3.0))]
     [(1.0, False, True), (3.0, True, False)]
     """
@@ -960,6 +966,7 @@ def window_quantile_ratio(
     Examples
     --------
     >>> import railride as rr
+    >>> from railride.results import window_quantile_ratio
     >>> r = window_quantile_ratio(rr.PAPER_VEHICLE)
     >>> {p: round(x, 2) for p, x in r.items()}
     {'C': 1.23, 'B1': 1.2, 'B2': 1.23}

@@ -184,6 +184,8 @@ def fig04_data(vehicle: Vehicle, f_hz: float | None = None) -> BogiePlaneData:
 
     Examples
     --------
+    >>> from railride import PAPER_VEHICLE
+    >>> from railride.results import fig04_data
     >>> d = fig04_data(PAPER_VEHICLE)
     >>> round(d.wavelength_m["a"], 3), round(d.wavelength_m["b"], 3)  # 2 a_b and 4 a_b
     (2.56, 5.12)
@@ -271,6 +273,8 @@ def fig05_data(vehicle: Vehicle) -> PlaneSketchData:
 
     Examples
     --------
+    >>> from railride import PAPER_VEHICLE
+    >>> from railride.results import fig05_data
     >>> fig05_data(PAPER_VEHICLE).patterns
     {'symmetrical': (1, 1, 1, 1), 'antisymmetrical': (1, 1, -1, -1)}
     """
@@ -296,6 +300,8 @@ def fig06_data(vehicle: Vehicle) -> PlaneSketchData:
 
     Examples
     --------
+    >>> from railride import PAPER_VEHICLE
+    >>> from railride.results import fig06_data
     >>> fig06_data(PAPER_VEHICLE).patterns
     {'symmetrical': (1, -1, -1, 1), 'antisymmetrical': (1, -1, 1, -1)}
     """
@@ -465,6 +471,8 @@ def fig07_data(vehicle: Vehicle, freq: dict[str, float] | None = None, n_max: in
 
     Examples
     --------
+    >>> from railride import PAPER_VEHICLE
+    >>> from railride.results import fig07_data
     >>> d = fig07_data(PAPER_VEHICLE)
     >>> round(float(d.families["bending", 28].speed_kmh[0]), 2)  # 4 a_b f at 8 Hz
     147.46
@@ -498,6 +506,8 @@ def fig08_data(vehicle: Vehicle, freq: dict[str, float] | None = None, n_max: in
 
     Examples
     --------
+    >>> from railride import PAPER_VEHICLE
+    >>> from railride.results import fig08_data
     >>> d = fig08_data(PAPER_VEHICLE)
     >>> [(value, name) for value, name in d.bounds[31]]
     [(40.0, 'bounce'), (50.0, 'pitch'), (274.0, 'bending')]

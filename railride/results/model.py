@@ -100,6 +100,8 @@ def fig01_data(vehicle: Vehicle, n_points: int = 201) -> Fig01Data:
 
     Examples
     --------
+    >>> from railride import PAPER_VEHICLE
+    >>> from railride.results import fig01_data
     >>> d = fig01_data(PAPER_VEHICLE)
     >>> d.support_positions, [round(x, 2) for x in d.wheelset_positions]
     ((22.5, 3.5), [23.78, 21.22, 4.78, 2.22])
@@ -190,6 +192,8 @@ def mode_shapes_data(vehicle: Vehicle, n_points: int = 261) -> ModeShapesData:
 
     Examples
     --------
+    >>> from railride import PAPER_VEHICLE
+    >>> from railride.results import mode_shapes_data
     >>> d = mode_shapes_data(PAPER_VEHICLE)
     >>> [round(float(w), 2) for w in d.point_deflection[1, 1:]]  # pitch at B1, B2
     [0.73, -0.73]
@@ -279,6 +283,7 @@ def track_psd_data(speeds_kmh: Sequence[float] = (100.0, 250.0), n_points: int =
 
     Examples
     --------
+    >>> from railride.results import track_psd_data
     >>> d = track_psd_data()
     >>> sorted(d.spatial), d.speeds_kmh
     (['high', 'low'], (100.0, 250.0))
@@ -379,6 +384,7 @@ def force_matrices(
     Examples
     --------
     >>> import railride as rr
+    >>> from railride.results import force_matrices
     >>> k, _ = force_matrices(rr.PAPER_VEHICLE, printed=True)
     >>> i, j = rr.DOF_NAMES.index("theta_c"), rr.DOF_NAMES.index("theta_b1")
     >>> float(k[i, j] / 1e6), float(k[j, i] / 1e6)  # eq. (11) as printed: -2 k_xc h_c h_b against +2 k_xc h_c h_b
@@ -450,6 +456,7 @@ def moduli_consistency(vehicle: Vehicle = PAPER_VEHICLE) -> ModuliConsistency:
 
     Examples
     --------
+    >>> from railride.results import moduli_consistency
     >>> c = moduli_consistency()
     >>> round(c.ratio_eq9, 4), round(c.ei_8hz_eq9 / 1e9, 3)
     (2.0408, 3.016)
@@ -499,6 +506,7 @@ def coupled_bending_stiffness_for(vehicle: Vehicle, f_hz: float) -> float:
     Examples
     --------
     >>> import railride as rr
+    >>> from railride.results import coupled_bending_stiffness_for
     >>> ei = coupled_bending_stiffness_for(rr.PAPER_VEHICLE, 8.0)
     >>> round(rr.natural_frequencies(rr.PAPER_VEHICLE.replace(bending_stiffness=ei))["carbody bending"], 6)
     8.0
@@ -576,6 +584,8 @@ class ModeSummary:
 
         Examples
         --------
+        >>> from railride import PAPER_VEHICLE
+        >>> from railride.results import mode_summary
         >>> round(mode_summary(PAPER_VEHICLE).shift, 4)
         0.0103
         """
@@ -600,6 +610,8 @@ def mode_summary(vehicle: Vehicle) -> ModeSummary:
 
     Examples
     --------
+    >>> from railride import PAPER_VEHICLE
+    >>> from railride.results import mode_summary
     >>> s = mode_summary(PAPER_VEHICLE)
     >>> round(s.beam_hz, 3), round(s.coupled_bending_hz, 3)
     (8.005, 8.088)
@@ -670,6 +682,7 @@ class DampingRange:
 
         Examples
         --------
+        >>> from railride.results.model import DampingRange
         >>> DampingRange((0.01, 0.03), ("C",), (2.0,), (1.5,), 250.0, "low").change
         (-0.25,)
         """
@@ -685,6 +698,7 @@ class DampingRange:
 
         Examples
         --------
+        >>> from railride.results.model import DampingRange
         >>> DampingRange((0.01, 0.03), ("C", "B1"), (2.0, 1.9), (1.5, 1.8), 250.0, "low").most_moved
         'C'
         """
@@ -713,6 +727,7 @@ def damping_range(sweep: ComfortSweep, span: tuple[float, float]) -> DampingRang
     Examples
     --------
     >>> import railride as rr
+    >>> from railride.results import damping_range
     >>> sweep = rr.comfort_sweep(rr.PAPER_VEHICLE, "bending_damping_ratio", [0.01, 0.02, 0.03])
     >>> [round(c, 3) for c in damping_range(sweep, (0.01, 0.03)).change]
     [-0.202, -0.09, -0.067]

@@ -223,6 +223,8 @@ def fig09_data(
 
     Examples
     --------
+    >>> from railride import PAPER_VEHICLE
+    >>> from railride.results import fig09_data
     >>> d = fig09_data(PAPER_VEHICLE, speeds_kmh=[100.0], f_hz=[1.0, 8.0])
     >>> d.psd.shape, d.resonances_hz["bending"]
     ((1, 3, 2), 8.0)
@@ -317,6 +319,8 @@ def fig10_data(
 
     Examples
     --------
+    >>> from railride import PAPER_VEHICLE
+    >>> from railride.results import fig10_data
     >>> d = fig10_data(PAPER_VEHICLE, speeds_kmh=[100.0, 200.0])
     >>> d.psd.shape, d.label("C", "bounce")
     ((2, 3, 3), 'C, 1.17 Hz')
@@ -417,6 +421,8 @@ def fig11_data(
 
     Examples
     --------
+    >>> from railride import PAPER_VEHICLE
+    >>> from railride.results import fig11_data
     >>> d = fig11_data(PAPER_VEHICLE, bending_hz=[7.0, 10.0], f_hz=[8.0], speeds_kmh=[100.0, 200.0])
     >>> d.at_bending.shape
     (2, 2)
@@ -496,6 +502,8 @@ def fig12_data(vehicle: Vehicle, *, track: str = "low", speeds_kmh: Sequence[flo
 
     Examples
     --------
+    >>> from railride import PAPER_VEHICLE
+    >>> from railride.results import fig12_data
     >>> d = fig12_data(PAPER_VEHICLE, speeds_kmh=[250.0])
     >>> round(float(d.n_mv[0, 0]), 3), d.paper_250["C"]
     (1.921, 1.91)
@@ -605,6 +613,8 @@ def fig13_data(
 
     Examples
     --------
+    >>> from railride import PAPER_VEHICLE
+    >>> from railride.results import fig13_data
     >>> d = fig13_data(PAPER_VEHICLE, bending_hz=[7.0, 10.0], speeds_kmh=[250.0], cut_speeds_kmh=[250.0])
     >>> [round(float(x), 3) for x in d.cut(250.0)[:, 0]]
     [2.187, 0.994]
@@ -648,6 +658,7 @@ def dominant_bands(ev: Evidence) -> NDArray[np.str_]:
     Examples
     --------
     >>> import railride as rr
+    >>> from railride.results import Evidence, dominant_bands
     >>> b = dominant_bands(Evidence(rr.PAPER_VEHICLE))
     >>> b.shape, [int((b[:, 0] == "bounce").sum()), int((b[:, 1] == "pitch").sum())]  # C: bounce; B1: pitch
     ((47, 3), [41, 31])
@@ -685,6 +696,7 @@ def fig10_minima(data: Fig10Data, *, min_prominence: float = FIG10_PROMINENCE) -
     Examples
     --------
     >>> import numpy as np, railride as rr
+    >>> from railride.results import fig10_data, fig10_minima
     >>> rows = fig10_minima(fig10_data(rr.PAPER_VEHICLE, speeds_kmh=np.linspace(120.0, 200.0, 801)))
     >>> [(c, e, n) for c, e, n in zip(rows["curve"], rows["equation"], rows["n"]) if c == "C, 1.17 Hz"]
     [('C, 1.17 Hz', 30, 0)]
@@ -715,6 +727,8 @@ def comfort_minima(
     Examples
     --------
     >>> import numpy as np, railride as rr
+    >>> from railride.results import comfort_minima
+    >>> from railride.results.results import Fig12Data
     >>> v = np.linspace(20.0, 80.0, 61)
     >>> curve = 1.0 + 0.02 * np.cos(2 * np.pi * v / 30.0)  # minima at 45 and 75 km/h
     >>> d = Fig12Data(v, np.stack([curve] * 3), None, None, "low")
@@ -777,6 +791,8 @@ def comfort_spread(data: Fig12Data, *, split_kmh: float = LOW_SPLIT_KMH) -> Comf
     Examples
     --------
     >>> import numpy as np
+    >>> from railride.results import comfort_spread
+    >>> from railride.results.results import Fig12Data
     >>> n = np.array([[1.0, 1.0, 1.0, 2.0], [1.2, 1.0, 1.5, 1.0], [1.0, 1.0, 1.2, 2.5]])
     >>> s = comfort_spread(Fig12Data(np.array([20.0, 80.0, 100.0, 200.0]), n, None, None, "low"))
     >>> round(s.low, 3), s.low_at_kmh, s.high, s.bogie_top_share
@@ -826,6 +842,7 @@ def bending_frequency_table(data: Fig11Data, *, min_prominence: float = FIG10_PR
     Examples
     --------
     >>> import numpy as np, railride as rr
+    >>> from railride.results import bending_frequency_table, fig11_data
     >>> t = bending_frequency_table(fig11_data(rr.PAPER_VEHICLE, bending_hz=[8.0], f_hz=[8.0],
     ...                                        speeds_kmh=np.linspace(150.0, 250.0, 2001)))
     >>> round(t["top_minimum_kmh"][0], 1), round(t["v30_n2_kmh"][0], 1), round(t["coupled_hz"][0], 2)
@@ -875,6 +892,7 @@ def minima_chains(
     Examples
     --------
     >>> import numpy as np, railride as rr
+    >>> from railride.results import fig13_data, minima_chains
     >>> d = fig13_data(rr.PAPER_VEHICLE, bending_hz=[7.9, 8.0, 8.1], speeds_kmh=np.arange(115.0, 160.0))
     >>> [(len(c), round(c.rate, 2)) for c in minima_chains(d, min_span_hz=0.15)["C"]]
     [(3, 0.93)]

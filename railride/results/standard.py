@@ -355,6 +355,7 @@ def standard_sweep_data(
     Examples
     --------
     >>> import railride as rr
+    >>> from railride.results import standard_sweep_data
     >>> sw = standard_sweep_data(rr.PAPER_VEHICLE, [100.0, 200.0], n_realisations=20, sections=[1.0, 3.0])
     >>> sw.records.shape, sw.fine_speed_kmh.size, bool((sw.mean(sectioned=True) > sw.mean()).all())
     ((3, 2, 20), 101, True)
@@ -566,6 +567,7 @@ def standard_summary(data: StandardSweep) -> StandardSummary:
     Examples
     --------
     >>> import railride as rr
+    >>> from railride.results import standard_summary, standard_sweep_data
     >>> sw = standard_sweep_data(rr.PAPER_VEHICLE, [100.0, 200.0], n_realisations=20)
     >>> s = standard_summary(sw)
     >>> bool(s.stationary.ratio_max < 1), s.sectioned is None, s.n_cases
@@ -800,6 +802,7 @@ def rough_share_data(
     Examples
     --------
     >>> import railride as rr
+    >>> from railride.results import rough_share_data
     >>> rs = rough_share_data(rr.PAPER_VEHICLE, 200.0, n_realisations=20)
     >>> rs.ratio.shape, rs.share[[0, -1]].tolist()
     ((3, 3, 60), [0.016666666666666666, 1.0])

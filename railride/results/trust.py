@@ -65,6 +65,7 @@ def index_comparison_data(vehicle: rr.Vehicle, speed_kmh: ArrayLike, track: str 
     --------
     >>> import railride as rr
     >>> from railride.figures import trust as ft
+    >>> from railride.results import index_comparison_data
     >>> index_comparison_data(rr.PAPER_VEHICLE, [100.0, 200.0]).n_mvz.shape
     (3, 2)
     """
@@ -129,6 +130,7 @@ def index_comparison_summary(data: IndexComparison) -> IndexAgreement:
     Examples
     --------
     >>> import numpy as np, railride as rr
+    >>> from railride.results import index_comparison_data, index_comparison_summary
     >>> s = index_comparison_summary(index_comparison_data(rr.PAPER_VEHICLE, np.arange(100.0, 200.0, 10.0)))
     >>> bool(s.spearman[1] > 0.9)
     True
@@ -219,6 +221,7 @@ def sensitivity_250_data(vehicle: rr.Vehicle, track: str = "low", speed_kmh: flo
     --------
     >>> import railride as rr
     >>> from railride.figures import trust as ft
+    >>> from railride.results import sensitivity_250_data
     >>> sensitivity_250_data(rr.PAPER_VEHICLE).ranking()[0]
     'B2 > C > B1'
     """

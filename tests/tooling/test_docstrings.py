@@ -17,7 +17,8 @@ rules for the public API:
 * everything has an ``Examples`` section, except a :class:`typing.Protocol`
   and its members (an interface has no instance to run them on).
 
-A second test runs every example of every module as a doctest.
+A second test runs every example of every module as a doctest, from empty globals as a reader would: an example
+imports what it uses.
 """
 
 import ast
@@ -268,7 +269,7 @@ def test_every_docstring_example_runs_as_a_doctest():
     flags = doctest.NORMALIZE_WHITESPACE | doctest.ELLIPSIS
     for module in MODULES:
         runner = doctest.DocTestRunner(optionflags=flags)
-        for test in finder.find(module):
+        for test in finder.find(module, globs={}):  # as a reader runs it: nothing but what it imports
             with np.printoptions(**NUMPY_PRINT_DEFAULTS):
                 output: list[str] = []
                 result = runner.run(test, out=output.append, clear_globs=True)
