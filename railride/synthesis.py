@@ -4,7 +4,7 @@ spectrum, with the wheelsets' delays, on a stationary track or one of sections o
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -267,35 +267,71 @@ def wheelset_inputs(
     return WheelsetInputs(fs, z, z_dot, f, coef)
 
 
-def synthesis_period(
-    vehicle: rr.Vehicle, speeds: NDArray[np.float64], track: str, dur: float, fs: float, fmax: float, n_real: int
-) -> tuple[float, NDArray[np.float64], NDArray[np.float64]]:
-    """The shortest period ``m · dur`` (m = 1, 2, 4, …) whose spectral lines resolve the weighted response.
+def resolving_lines(
+    vehicle: rr.Vehicle,
+    speeds: NDArray[np.float64],
+    zone_s: float,
+    f_max_hz: float,
+    budget: Callable[[float, int, str | None], None],
+) -> tuple[float, NDArray[np.float64]]:
+    """The lines ``k / T`` of the shortest period ``T = m · zone_s`` (m = 1, 2, 4, …) resolving the weighted response.
 
-    The lines ``k / (m dur)`` are the grid of the record's spectrum: they must pass the a-priori rules of every
-    integrating grid (:func:`railride.response.grid_problem`: every resonance of the band from the weighting's
-    high-pass corner ``f1`` to ``f_max`` spans 4 lines across its half-power width, the wheelset-delay ripple 4
-    lines per period). Every size is checked against the budget before it is allocated. Returns the period, the
-    mean square each line adds at each speed and point, shape (S, 3, L), and their sum, (S, 3).
+    The lines are the grid of a record's spectrum: they must pass the a-priori rules of every integrating grid
+    (:func:`railride.response.grid_problem`: every resonance of the band from the weighting's high-pass corner ``f1``
+    to ``f_max`` spans 4 lines across its half-power width, the wheelset-delay ripple 4 lines per period).
+    ``budget(T, n_lines, problem)`` is called before each period is tried (``problem``: what the previous one lacked,
+    ``None`` for the zone itself) and raises if it exceeds its caller's budget. Returns ``T`` and the lines [Hz].
     """
     resonances = modal_resonances(vehicle)
     delay = 1.0 / (2 * (vehicle.a_c + vehicle.a_b))
-    bands = [(min(rr.EN12299_WB.f1, fmax / 2), fmax)] * 3
-    m, problem = 1, None
+    bands = [(min(rr.EN12299_WB.f1, f_max_hz / 2), f_max_hz)] * 3
+    period, problem = zone_s, None
     while True:
-        synthesis = m * dur
-        n_lines = line_count(synthesis, fmax)
+        n_lines = line_count(period, f_max_hz)
+        budget(period, n_lines, problem)
+        f = np.arange(1, n_lines + 1) / period
+        problem = grid_problem(f, resonances, delay, speeds, bands)
+        if problem is None:
+            return period, f
+        period *= 2
+
+
+def line_mean_squares(
+    vehicle: rr.Vehicle, speeds: NDArray[np.float64], track: str, f_hz: NDArray[np.float64], period_s: float, what: str
+) -> NDArray[np.float64]:
+    """The mean square each line ``f_hz`` of a track of period ``period_s`` adds to the ``W_ab``-weighted acceleration
+    at C, B1, B2 (the one-sided ``2 G`` per Hz times the line spacing), shape (S, 3, L) [(m/s²)²]; ``what`` names
+    the computation in the budget's error."""
+    _checks.evaluations(speeds.size, f_hz.size, what)
+    transfer = rr.point_transfer(vehicle, f_hz)
+    w2 = rr.weighting_gain(f_hz, "ab") ** 2
+    ms = np.empty((speeds.size, 3, f_hz.size))
+    for i in range(0, speeds.size, 16):  # about 10 MB of complex transfer per block
+        ms[i : i + 16] = 2.0 * rr.acceleration_psd(transfer, speeds[i : i + 16], track) * w2 / period_s
+    return ms
+
+
+def synthesis_period(
+    vehicle: rr.Vehicle, speeds: NDArray[np.float64], track: str, dur: float, fs: float, fmax: float, n_real: int
+) -> tuple[float, NDArray[np.float64], NDArray[np.float64]]:
+    """The period of the time-domain records (:func:`resolving_lines`, every size checked against the budget before
+    it is allocated). Returns the period, the mean square each line adds at each speed and point, shape (S, 3, L),
+    and their sum, (S, 3).
+    """
+
+    def budget(synthesis: float, n_lines: int, problem: str | None) -> None:
+        first = problem is None
         if n_lines < 1:
             raise ValueError(f"duration_s = {dur!r} s holds no spectral line up to f_max_hz = {fmax!r} Hz")
         samples = synthesis * fs
         total = samples * speeds.size * n_real
-        if m == 1 and n_lines > _checks.MAX_NODES:
+        if first and n_lines > _checks.MAX_NODES:
             raise ValueError(
                 f"duration_s * f_max_hz = {n_lines} spectral lines, more than the {_checks.MAX_NODES} one solve may "
                 "use (memory and time budget); use a shorter zone or a lower f_max_hz"
             )
         if total > MAX_TOTAL_SAMPLES:
-            longer = "" if m == 1 else f" (the track is {synthesis:g} s long: with one of {dur:g} s {problem})"
+            longer = "" if first else f" (the track is {synthesis:g} s long: with one of {dur:g} s {problem})"
             raise ValueError(
                 f"{speeds.size} speeds x {n_real} records of {synthesis:g} s at {fs:g} Hz is {total:.3g} samples"
                 f"{longer}, more than the {MAX_TOTAL_SAMPLES} one call may simulate (memory and time budget); use "
@@ -306,14 +342,7 @@ def synthesis_period(
                 f"the standard method: with a track of {synthesis / 2:g} s {problem}, and a longer track would "
                 f"exceed the {MAX_RECORD_SAMPLES} samples one record may hold (memory budget)"
             )
-        f = np.arange(1, n_lines + 1) / synthesis
-        problem = grid_problem(f, resonances, delay, speeds, bands)
-        if problem is None:
-            break
-        m *= 2
-    _checks.evaluations(speeds.size, n_lines, "the standard method's line spectrum")
-    line_psd = (
-        rr.acceleration_psd(rr.point_transfer(vehicle, f), speeds, track) * rr.weighting_gain(f, "ab") ** 2
-    )  # (S, 3, L)
-    line_ms = 2.0 * line_psd / synthesis  # one-sided 2 G per Hz, times the line spacing
+
+    synthesis, f = resolving_lines(vehicle, speeds, dur, fmax, budget)
+    line_ms = line_mean_squares(vehicle, speeds, track, f, synthesis, "the standard method's line spectrum")
     return synthesis, line_ms, line_ms.sum(axis=-1)

@@ -28,7 +28,7 @@ from scipy.stats import gamma, norm
 import railride as rr
 from railride import _checks
 from railride.standard import percentile_95, standard_comfort_index
-from railride.synthesis import WINDOW_S, section_envelope
+from railride.synthesis import WINDOW_S, line_mean_squares, resolving_lines, section_envelope
 
 SPECTRAL_RECORDS = 100
 """Records per speed of :func:`standard_sweep_data` and :func:`rough_share_data`: the standard error of their mean
@@ -61,12 +61,12 @@ def _record_lines(
 ) -> _Lines:
     """The lines of :func:`railride.standard.standard_comfort_index` at ``speeds``, by its rule.
 
-    The lines ``k / T`` must pass the a-priori rules of every comfort grid (:func:`railride.response.grid_problem`);
-    if they do not, the period is doubled until they do, as the time-domain method does (its ``synthesis_s``). The
+    The lines are those of the time-domain method (:func:`railride.synthesis.resolving_lines`: the zone, its period
+    doubled until the lines resolve the response), within the spectral budget of one solve. The
     records are sampled at 2.5 ``f_max`` (rounded up to whole blocks per window): above twice the highest line, so
     the mean square of a window of samples is that of the signal.
     """
-    from railride.response import accepted_vehicle, grid_problem, modal_resonances
+    from railride.response import accepted_vehicle
 
     vehicle = accepted_vehicle(vehicle)
     dur = _checks.positive_scalar("duration_s", duration_s, "s")
@@ -75,27 +75,16 @@ def _record_lines(
     fmax = _checks.positive_scalar("f_max_hz", f_max_hz, "Hz")
     per_window = _BLOCK * int(np.ceil(2.5 * fmax * WINDOW_S / _BLOCK - 1e-9))
     fs = per_window / WINDOW_S
-    resonances = modal_resonances(vehicle)
-    delay = 1.0 / (2 * (vehicle.a_c + vehicle.a_b))
-    bands = [(min(rr.EN12299_WB.f1, fmax / 2), fmax)] * 3
-    period = dur
-    while True:
-        n_lines = int(np.floor(fmax * period + 1e-9))
+
+    def budget(period: float, n_lines: int, problem: str | None) -> None:
         if n_lines < 1 or n_lines > _checks.MAX_NODES:
             raise ValueError(
                 f"a record of {period:g} s has {n_lines} spectral lines up to {fmax:g} Hz: at least 1 and at most "
                 f"{_checks.MAX_NODES} (memory budget)"
             )
-        f = np.arange(1, n_lines + 1) / period
-        if grid_problem(f, resonances, delay, speeds, bands) is None:
-            break
-        period *= 2
-    _checks.evaluations(speeds.size, f.size, "the records' line spectra")
-    transfer = rr.point_transfer(vehicle, f)
-    w2 = rr.weighting_gain(f, "ab") ** 2
-    ms = np.empty((speeds.size, 3, f.size))
-    for i in range(0, speeds.size, 16):  # about 10 MB of complex transfer per block
-        ms[i : i + 16] = 2.0 * rr.acceleration_psd(transfer, speeds[i : i + 16], track) * w2 / period
+
+    period, f = resolving_lines(vehicle, speeds, dur, fmax, budget)
+    ms = line_mean_squares(vehicle, speeds, track, f, period, "the records' line spectra")
     return _Lines(speeds, f, ms, period, dur, fs)
 
 
