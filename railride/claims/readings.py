@@ -47,7 +47,7 @@ def sensitivity(ev: Evidence, claim_id: str, values: Sequence[float] | None = No
 
 
 def sensitivity_table(
-    ev: Evidence, values: Mapping[str, Sequence[float] | None] | Sequence[str]
+    ev: Evidence, values: Mapping[str, Sequence[float] | None] | Sequence[str], *, by_reading: bool = False
 ) -> dict[str, list[str]]:
     """The verdicts of :func:`sensitivity` for several claims as table columns: one row per claim and threshold.
 
@@ -57,26 +57,28 @@ def sensitivity_table(
         The vehicle and what is computed for it.
     values : mapping or sequence of str
         Claim id -> the thresholds to try, or the claim ids alone (each tried at its data's values).
+    by_reading : bool
+        One verdict column per reading of the claims (:attr:`Verdict.readings`, named as they are) instead of
+        ``ours`` and ``verdict``.
 
     Returns
     -------
     dict of str to list of str
-        Columns ``claim`` (the statement, on the first row of each claim), ``threshold (ours)``, ``ours`` and
-        ``verdict``.
+        Columns ``claim`` (the statement, on the first row of each claim), ``threshold (ours)``, then ``ours`` and
+        ``verdict``, or the readings.
 
     Raises
     ------
     ValueError
         As :func:`sensitivity`.
     """
-    cols: dict[str, list[str]] = {"claim": [], "threshold (ours)": [], "ours": [], "verdict": []}
+    rows: list[dict[str, str]] = []
     chosen = dict(values) if isinstance(values, Mapping) else dict.fromkeys(values)
     for claim_id, xs in chosen.items():
         t = threshold(get_claim(claim_id).threshold) if get_claim(claim_id).threshold else None
         xs = t.tried if (xs is None and t is not None) else xs
         for i, v in enumerate(sensitivity(ev, claim_id, xs)):
             x = xs[i]
-            cols["claim"].append(v.claim.statement if i == 0 else "")
             mark = " (ours)" if t is not None and x == t.value else ""
             unit = f" {t.unit}" if t is not None and t.unit not in ("", "fraction") else ""
             shown = (
@@ -84,7 +86,14 @@ def sensitivity_table(
                 if t is not None and t.unit == "fraction"
                 else formatting.sig(x, 3)
             )
-            cols["threshold (ours)"].append(f"{t.meaning if t else ''}: {shown}{unit}{mark}")
-            cols["ours"].append(v.ours)
-            cols["verdict"].append(v.status)
-    return cols
+            row = {
+                "claim": v.claim.statement if i == 0 else "",
+                "threshold (ours)": f"{t.meaning if t else ''}: {shown}{unit}{mark}",
+            }
+            if by_reading:
+                row |= dict(v.readings or (("verdict", v.status),))
+            else:
+                row |= {"ours": v.ours, "verdict": v.status}
+            rows.append(row)
+    names = list(dict.fromkeys(name for row in rows for name in row))
+    return {name: [row.get(name, "") for row in rows] for name in names}

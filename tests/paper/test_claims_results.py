@@ -458,6 +458,19 @@ def test_sensitivity_judges_a_claim_at_each_threshold_and_refuses_a_claim_withou
         assert inspect.signature(fn).parameters["threshold"].default == rr.paper.threshold(c.threshold).value, claim_id
 
 
+def test_the_sensitivity_table_shows_each_verdict_or_each_reading_of_it(ev):
+    t = rr.paper.threshold(claims.get_claim("rigid-filtering-low").threshold)
+    vs = readings.sensitivity(ev, "rigid-filtering-low")
+    plain = readings.sensitivity_table(ev, ["rigid-filtering-low"])
+    assert plain["verdict"] == [v.status for v in vs] and plain["ours"] == [v.ours for v in vs]
+    assert plain["claim"] == [vs[0].claim.statement] + [""] * (len(t.tried) - 1)
+    by = readings.sensitivity_table(ev, ["rigid-filtering-low"], by_reading=True)
+    names = [name for name, _ in vs[0].readings]
+    assert len(names) > 1 and list(by) == ["claim", "threshold (ours)", *names]
+    assert [[by[n][i] for n in names] for i in range(len(vs))] == [[s for _, s in v.readings] for v in vs]
+    assert sum("(ours)" in x for x in by["threshold (ours)"]) == 1
+
+
 def test_for_another_vehicle_the_claims_are_judged_at_its_own_frequencies():
     other = V.replace(carbody_mass=1.12 * V.carbody_mass, carbody_inertia=1.12 * V.carbody_inertia)
     ev = Evidence(other)
