@@ -30,7 +30,7 @@ from railride.results.comfort import (
     check_weighting,
 )
 from railride.results.model import Fig01Data
-from railride.results.trust import StandardSweep
+from railride.results.standard import StandardSweep
 from railride.sensitivity import ComfortSweep
 from railride.vehicle import PAPER_VEHICLE, PARAMETER_RANGES, Vehicle, checked_vehicle
 from railride.weighting import (

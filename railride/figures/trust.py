@@ -17,7 +17,8 @@ import railride as rr
 from railride.figures.filtering import EQUATION_STYLE
 from railride.figures.style import POINT_COLORS, paper_figure, styled
 from railride.results.maps import ComfortBendingMap, FilteringLines, PsdMap
-from railride.results.trust import IndexComparison, RoughShare, StandardSweep
+from railride.results.standard import RoughShare, StandardSweep
+from railride.results.trust import IndexComparison
 
 
 @styled
@@ -32,7 +33,7 @@ def plot_standard_vs_gaussian(data: StandardSweep, *, ax=None):
     Parameters
     ----------
     data : StandardSweep
-        From :func:`railride.results.trust.standard_sweep_data`.
+        From :func:`railride.results.standard_sweep_data`.
     ax : Axes or sequence of Axes, optional
         Draw into these, as many as the figure has panels, instead of a new figure.
 
@@ -92,7 +93,7 @@ def plot_rms_distribution(data: StandardSweep, speed_kmh: float, point: str = "C
     Parameters
     ----------
     data : StandardSweep
-        From :func:`railride.results.trust.standard_sweep_data`.
+        From :func:`railride.results.standard_sweep_data`.
     speed_kmh : float
         The speed shown (the nearest of the sweep) [km/h].
     point : {"C", "B1", "B2"}
@@ -150,7 +151,7 @@ def plot_rough_share(data: RoughShare, point: str = "C", *, ax=None):
     Parameters
     ----------
     data : RoughShare
-        From :func:`railride.results.trust.rough_share_data`.
+        From :func:`railride.results.rough_share_data`.
     point : {"C", "B1", "B2"}
         The point shown.
     ax : Axes, optional
@@ -164,8 +165,8 @@ def plot_rough_share(data: RoughShare, point: str = "C", *, ax=None):
     --------
     >>> import railride as rr
     >>> from railride.figures import plot_rough_share
-    >>> from railride.results import trust as rt
-    >>> rs = rt.rough_share_data(rr.PAPER_VEHICLE, 200.0, n_realisations=10)
+    >>> from railride.results import rough_share_data
+    >>> rs = rough_share_data(rr.PAPER_VEHICLE, 200.0, n_realisations=10)
     >>> plot_rough_share(rs).axes[0].get_xlabel()
     'share of the zone that is rough'
     """

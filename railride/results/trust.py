@@ -10,19 +10,6 @@ from numpy.typing import ArrayLike, NDArray
 
 import railride as rr
 from railride import _checks
-from railride.results.standard import (  # noqa: F401  (the chapter's standard method, read as rt.*)
-    ROUGH_STRETCH,
-    SPECTRAL_RECORDS,
-    MinimaKept,
-    RoughShare,
-    StandardSummary,
-    StandardSweep,
-    TrackSummary,
-    rough_share_data,
-    rough_stretch,
-    standard_summary,
-    standard_sweep_data,
-)
 from railride.sperling import sperling_index
 
 

@@ -14,6 +14,7 @@ from railride import evidence, tables  # noqa: E402
 from railride.claims import match
 from railride.figures import trust as ft  # noqa: E402
 from railride.results import maps  # noqa: E402
+from railride.results import standard as rs
 from railride.results import trust as rt
 
 V = rr.PAPER_VEHICLE
@@ -21,7 +22,7 @@ V = rr.PAPER_VEHICLE
 
 @pytest.fixture(scope="module")
 def sweep():
-    return rt.standard_sweep_data(V, [100.0, 250.0], n_realisations=40, sections=[1.0, 3.0])
+    return rs.standard_sweep_data(V, [100.0, 250.0], n_realisations=40, sections=[1.0, 3.0])
 
 
 def test_ranking_orders_points_by_decreasing_value():
@@ -39,17 +40,17 @@ def test_the_quantile_from_the_record_lines_is_window_statistics_on_its_own_grid
 
 
 def test_the_records_at_each_speed_are_drawn_independently_and_reproducibly():
-    a = rt.standard_sweep_data(V, [100.0, 101.0], n_realisations=200, seed=4)
+    a = rs.standard_sweep_data(V, [100.0, 101.0], n_realisations=200, seed=4)
     # nearly the same spectrum at both speeds: common random numbers would correlate the records almost fully
     r = np.corrcoef(a.records[0, 0], a.records[0, 1])[0, 1]
     assert abs(r) < 0.25
-    b = rt.standard_sweep_data(V, [100.0, 101.0], n_realisations=200, seed=4)
+    b = rs.standard_sweep_data(V, [100.0, 101.0], n_realisations=200, seed=4)
     np.testing.assert_array_equal(a.records, b.records)
-    assert not np.array_equal(a.records, rt.standard_sweep_data(V, [100.0, 101.0], n_realisations=200).records)
+    assert not np.array_equal(a.records, rs.standard_sweep_data(V, [100.0, 101.0], n_realisations=200).records)
 
 
 def test_the_summary_is_the_records_against_the_papers_index(sweep):
-    s = rt.standard_summary(sweep)
+    s = rs.standard_summary(sweep)
     ratio = sweep.n_mv().mean(axis=-1) / sweep.n_mvz()
     assert (s.stationary.ratio_min, s.stationary.ratio_max) == pytest.approx((ratio.min(), ratio.max()))
     # N_MV / N_MVZ = (a_P95 / sigma) (sigma / sigma_paper) / 1.645, case by case
@@ -66,7 +67,7 @@ def test_the_summary_is_the_records_against_the_papers_index(sweep):
 def test_the_minima_the_standard_keeps_are_the_minima_of_n_mvz_on_the_fine_grid(sweep):
     from railride.analysis import local_minima
 
-    s = rt.standard_summary(sweep)
+    s = rs.standard_summary(sweep)
     ci = rr.comfort_index(V, np.arange(100.0, 250.0 + 1e-9, 1.0))
     for m, p in zip(s.minima, rr.POINTS, strict=True):
         depth = rr.paper.threshold("comfort-resolution").value
@@ -84,13 +85,13 @@ def test_the_sectioned_track_keeps_the_overall_rms_and_raises_the_index_above_th
 
 
 def test_a_sweep_without_sections_refuses_the_sectioned_values_and_one_record_is_refused():
-    sw = rt.standard_sweep_data(V, [100.0], n_realisations=2, duration_s=5.0)
+    sw = rs.standard_sweep_data(V, [100.0], n_realisations=2, duration_s=5.0)
     with pytest.raises(ValueError, match="sections"):
         sw.n_mv(sectioned=True)
     with pytest.raises(ValueError, match="n_realisations"):
-        rt.standard_sweep_data(V, [100.0], n_realisations=1)
+        rs.standard_sweep_data(V, [100.0], n_realisations=1)
     with pytest.raises(ValueError, match="windows"):
-        rt.standard_sweep_data(V, [100.0], n_realisations=2, duration_s=10.0, sections=[1.0, 2.0, 3.0])
+        rs.standard_sweep_data(V, [100.0], n_realisations=2, duration_s=10.0, sections=[1.0, 2.0, 3.0])
 
 
 def test_the_standard_table_shows_each_index_with_its_spread_and_class(sweep):
@@ -104,7 +105,7 @@ def test_the_standard_table_shows_each_index_with_its_spread_and_class(sweep):
         assert t["class: N_MVZ / stationary / sectioned"][k].split(" / ")[1] == rr.comfort_category(mean)
 
 
-TRACKS = {"short": rt.rough_stretch(2, 3.0), "long": rt.rough_stretch(6, 3.0)}  # 2 and 6 of 60 windows, 3 × as rough
+TRACKS = {"short": rs.rough_stretch(2, 3.0), "long": rs.rough_stretch(6, 3.0)}  # 2 and 6 of 60 windows, 3 × as rough
 
 
 @pytest.fixture(scope="module")
@@ -121,7 +122,7 @@ def time_domain():
 def test_a_rough_stretch_shorter_than_the_percentile_passes_over_lowers_the_index_and_a_longer_one_raises_it(
     time_domain,
 ):
-    share = rt.rough_share_data(V, 250.0, contrasts=[3.0])
+    share = rs.rough_share_data(V, 250.0, contrasts=[3.0])
     for name, k, sign in (("short", 2, -1), ("long", 6, +1)):  # at C, where the chapter states it
         paired = time_domain[name][0] / time_domain["stationary"][0]  # the records of one realisation each
         mean, se = paired.mean(), paired.std(ddof=1) / np.sqrt(paired.size)
@@ -139,7 +140,7 @@ def test_the_records_on_the_stationary_track_are_the_time_domain_records_in_dist
 
 
 def test_the_rough_share_checks_are_the_time_domain_simulation_of_the_same_tracks(time_domain):
-    share = rt.rough_share_data(V, 250.0, contrasts=[3.0], checks=[TRACKS["short"]], n_realisations=20,
+    share = rs.rough_share_data(V, 250.0, contrasts=[3.0], checks=[TRACKS["short"]], n_realisations=20,
                                 n_simulated=4, seed=7)  # fmt: skip
     np.testing.assert_allclose(share.simulated_stationary, time_domain["stationary"], rtol=1e-12)
     paired = time_domain["short"] / time_domain["stationary"]
@@ -438,7 +439,7 @@ def test_plots_return_labelled_figures(sweep):
     figs = [
         ft.plot_standard_vs_gaussian(sweep),
         ft.plot_rms_distribution(sweep, 250.0, "B2"),
-        ft.plot_rough_share(rt.rough_share_data(V, 250.0, n_realisations=10), "B1"),
+        ft.plot_rough_share(rs.rough_share_data(V, 250.0, n_realisations=10), "B1"),
         ft.plot_index_comparison(rt.index_comparison_data(V, [50.0, 100.0, 150.0])),
         ft.plot_psd_map(maps.psd_map(V, [50.0, 100.0, 150.0], [1.0, 2.0, 8.0]), maps.filtering_lines(V, 5)),
         ft.plot_comfort_bending_map(
@@ -458,7 +459,7 @@ def test_the_rough_share_figure_is_legible_on_a_phone():
     # the book's other figures are checked by tests/book/test_figures_legible.py from the catalogue
     from legibility import problems
 
-    fig = ft.plot_rough_share(rt.rough_share_data(V, 250.0, checks=[TRACKS["short"]], n_realisations=20, seed=7))
+    fig = ft.plot_rough_share(rs.rough_share_data(V, 250.0, checks=[TRACKS["short"]], n_realisations=20, seed=7))
     assert not problems(fig)
     matplotlib.pyplot.close(fig)
 

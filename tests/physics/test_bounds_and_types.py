@@ -19,7 +19,7 @@ from railride import standard as st
 from railride import synthesis as syn
 from railride.results import maps
 from railride.results import results as rres
-from railride.results import trust as rt
+from railride.results import standard as rs
 from railride.sensitivity import comfort_sweep, value_for_index
 from railride.sperling import sperling_index
 
@@ -124,7 +124,7 @@ def _speed_calls(transfer):
         "fig09_data": lambda s: rres.fig09_data(V, speeds_kmh=s, f_hz=[1.0]),
         "fig12_data": lambda s: rres.fig12_data(V, speeds_kmh=s),
         "comfort_sweep": lambda s: comfort_sweep(V, "bending_damping_ratio", [0.02], speed_kmh=s),
-        "standard_sweep_data": lambda s: rt.standard_sweep_data(V, s, n_realisations=1, duration_s=5.0),
+        "standard_sweep_data": lambda s: rs.standard_sweep_data(V, s, n_realisations=1, duration_s=5.0),
     }
 
 

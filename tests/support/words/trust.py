@@ -13,6 +13,7 @@ import railride as rr
 from railride import claims
 from railride.formatting import fixed, sig
 from railride.paper import is_paper_vehicle
+from railride.results import standard as rs
 from railride.results import trust as rt
 
 TRACK = "low"
@@ -43,7 +44,7 @@ def check(vehicle: rr.Vehicle, text: str) -> list[str]:
             problems.append(f"{sentence}: the chapter says {words!r}, which is false for this vehicle")
 
     # the shape of the curves: which minima of N_MVZ the standard's expected index keeps (the fine grid only)
-    summary = rt.standard_summary(rt.standard_sweep_data(vehicle, SPEEDS_KMH, track=TRACK, n_realisations=2))
+    summary = rs.standard_summary(rs.standard_sweep_data(vehicle, SPEEDS_KMH, track=TRACK, n_realisations=2))
     kept = "; ".join(f"{m.point} {m.kept} of {len(m.paper)}" for m in summary.minima)
     says(f"within {fixed(summary.minima[0].within_kmh, 0)} km/h at {kept}.", "the minima the standard keeps")
     if any(m.lost for m in summary.minima):
@@ -55,7 +56,7 @@ def check(vehicle: rr.Vehicle, text: str) -> list[str]:
         says("It keeps every one", "the minima the standard keeps")
 
     # a rough stretch: at which contrasts it can lower the index at C, and so whether the stationary value bounds it
-    share = rt.rough_share_data(vehicle, SPEED_HI_KMH, TRACK, contrasts=CONTRASTS)
+    share = rs.rough_share_data(vehicle, SPEED_HI_KMH, TRACK, contrasts=CONTRASTS)
     for c, low, up in zip(CONTRASTS, share.lowering("C"), share.raising("C"), strict=True):
         head = f"a stretch {sig(c, 2)} times as rough as the rest"
         says(f"{head} {'lowers it on' if low.size else 'raises it on' if up.size else 'leaves it'}", "raise or lower")
