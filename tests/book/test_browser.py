@@ -533,3 +533,20 @@ def test_the_api_page_has_an_entry_for_every_name_the_public_faces_export():
     }
     assert expected and not expected - ids, f"no entry on book/api.html: {sorted(expected - ids)}"
     assert {f"module-{face}" for face in api.FACES} <= ids
+
+
+def test_on_a_phone_the_api_summaries_stack_each_name_above_its_description(book_page):
+    """The summary tables of the API reference fit a phone's column without a sideways scroll (railride.css stacks
+    their cells below 40rem): a reader scans them, and a name beside a cut description reads as nothing."""
+    tab, url = book_page
+    tab.open(url + "book/api.html", PHONE)
+    found = tab.evaluate(
+        """(() => {
+      const col = document.querySelector("article.bd-article").getBoundingClientRect();
+      const tables = [...document.querySelectorAll("table.api-summary")];
+      return {tables: tables.length, wider: tables.filter(t => t.scrollWidth > col.width + 1
+        || t.getBoundingClientRect().right > col.right + 1).map(t => t.textContent.trim().slice(0, 40))};
+    })()"""
+    )
+    assert found["tables"] > 0, "no summary table on book/api.html"
+    assert not found["wider"], f"summary tables wider than the phone's column: {found['wider']}"
