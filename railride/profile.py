@@ -258,7 +258,6 @@ class ProfileComfort:
 
     Examples
     --------
-    >>> import railride as rr
     >>> from railride.profile import profile_comfort, synthesised_profile
     >>> res = profile_comfort(synthesised_profile(3000.0, seed=2), 160.0, zone_s=30.0)
     >>> res.C.shape == res.B1.shape, res.standard_zone
@@ -292,7 +291,6 @@ class ProfileComfort:
 
         Examples
         --------
-        >>> import railride as rr
         >>> from railride.profile import profile_comfort, synthesised_profile
         >>> res = profile_comfort(synthesised_profile(3000.0, seed=2), 160.0, zone_s=30.0)
         >>> print(res.summary().splitlines()[0])
@@ -334,7 +332,6 @@ class ProfileComfort:
 
         Examples
         --------
-        >>> import railride as rr
         >>> from railride.profile import profile_comfort, synthesised_profile
         >>> d = profile_comfort(synthesised_profile(3000.0, seed=2), 160.0, zone_s=30.0).as_dict()
         >>> sorted(d["N_MV"]), d["track"]["A_low"]
@@ -408,7 +405,6 @@ def profile_comfort(
 
     Examples
     --------
-    >>> import railride as rr
     >>> from railride.profile import profile_comfort, synthesised_profile
     >>> res = profile_comfort(synthesised_profile(20_000.0, seed=3), 160.0)
     >>> res.C.size, bool(0.3 < res.C[0] < 1.0)

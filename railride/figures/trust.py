@@ -44,7 +44,7 @@ def plot_standard_vs_gaussian(data: StandardSweep, *, ax=None):
     Examples
     --------
     >>> import railride as rr
-    >>> from railride.figures import plot_standard_vs_gaussian, trust as ft
+    >>> from railride.figures import plot_standard_vs_gaussian
     >>> from railride.results import standard_sweep_data
     >>> sw = standard_sweep_data(rr.PAPER_VEHICLE, [100.0, 200.0], n_realisations=10, sections=[1.0, 3.0])
     >>> fig = plot_standard_vs_gaussian(sw)
@@ -108,7 +108,7 @@ def plot_rms_distribution(data: StandardSweep, speed_kmh: float, point: str = "C
     Examples
     --------
     >>> import railride as rr
-    >>> from railride.figures import plot_rms_distribution, trust as ft
+    >>> from railride.figures import plot_rms_distribution
     >>> from railride.results import standard_sweep_data
     >>> sw = standard_sweep_data(rr.PAPER_VEHICLE, [100.0, 200.0], n_realisations=10)
     >>> plot_rms_distribution(sw, 200.0, "B2").axes[0].get_title()
@@ -216,7 +216,7 @@ def plot_index_comparison(data: IndexComparison, *, ax=None):
     Examples
     --------
     >>> import railride as rr
-    >>> from railride.figures import plot_index_comparison, trust as ft
+    >>> from railride.figures import plot_index_comparison
     >>> from railride.results import index_comparison_data
     >>> len(plot_index_comparison(index_comparison_data(rr.PAPER_VEHICLE, [100.0, 200.0])).axes)
     2
@@ -277,7 +277,7 @@ def plot_psd_map(data: PsdMap, lines: tuple[FilteringLines, ...], *, equations=(
     Examples
     --------
     >>> import railride as rr
-    >>> from railride.figures import plot_psd_map, trust as ft
+    >>> from railride.figures import plot_psd_map
     >>> from railride.results import maps
     >>> m = maps.psd_map(rr.PAPER_VEHICLE, [50.0, 100.0], [1.0, 8.0])
     >>> len(plot_psd_map(m, maps.filtering_lines(rr.PAPER_VEHICLE, 3)).axes)   # three panels and a colour bar
@@ -349,7 +349,7 @@ def plot_comfort_bending_map(
     Examples
     --------
     >>> import railride as rr
-    >>> from railride.figures import plot_comfort_bending_map, trust as ft
+    >>> from railride.figures import plot_comfort_bending_map
     >>> from railride.results import maps
     >>> m = maps.comfort_bending_map(rr.PAPER_VEHICLE, [100.0, 110.0, 120.0], [7.5, 8.5])  # 3 panels, 1 colour bar
     >>> len(plot_comfort_bending_map(m, maps.filtering_lines(rr.PAPER_VEHICLE, 3), trend_kmh=None).axes)

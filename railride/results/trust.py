@@ -51,7 +51,6 @@ def index_comparison_data(vehicle: rr.Vehicle, speed_kmh: ArrayLike, track: str 
     Examples
     --------
     >>> import railride as rr
-    >>> from railride.figures import trust as ft
     >>> from railride.results import index_comparison_data
     >>> index_comparison_data(rr.PAPER_VEHICLE, [100.0, 200.0]).n_mvz.shape
     (3, 2)
@@ -207,7 +206,6 @@ def sensitivity_250_data(vehicle: rr.Vehicle, track: str = "low", speed_kmh: flo
     Examples
     --------
     >>> import railride as rr
-    >>> from railride.figures import trust as ft
     >>> from railride.results import sensitivity_250_data
     >>> sensitivity_250_data(rr.PAPER_VEHICLE).ranking()[0]
     'B2 > C > B1'

@@ -278,3 +278,22 @@ def test_every_docstring_example_runs_as_a_doctest():
                 failures.append("".join(output))
     assert attempted > 0, "no doctest example was found"
     assert not failures, f"{len(failures)} docstring(s) with failing examples:\n" + "\n".join(failures)
+
+
+def _imported_names(source: str) -> list[str]:
+    """The names an example's import statement binds (``import a.b`` binds ``a``)."""
+    tree = ast.parse(source)
+    return [(alias.asname or alias.name).split(".")[0] for node in tree.body for alias in getattr(node, "names", [])]
+
+
+def test_every_example_uses_what_it_imports():
+    """The other half of running from empty globals: an import the example never uses is noise to a reader."""
+    unused = []
+    for module in MODULES:
+        for test in doctest.DocTestFinder().find(module, globs={}):
+            sources = [e.source for e in test.examples]
+            imports = [s for s in sources if isinstance(ast.parse(s).body[0], (ast.Import, ast.ImportFrom))]
+            rest = "\n".join(s for s in sources if s not in imports)
+            used = {n.id for n in ast.walk(ast.parse(rest)) if isinstance(n, ast.Name)}
+            unused += [f"{test.name}: {name}" for s in imports for name in _imported_names(s) if name not in used]
+    assert not unused, "examples importing what they do not use:\n" + "\n".join(unused)
