@@ -447,8 +447,11 @@ class Verdict:
         """
         if not self.paper_vehicle or not self.claim.note:
             return ""
+        facts = dict(self.finding.facts)
+        if self.finding.spread is not None:  # ours over what the paper leaves open, as the tolerance takes it
+            facts |= {"spread_lo": self.finding.spread[0], "spread_hi": self.finding.spread[1]}
         try:
-            return self.claim.note.format_map(self.finding.facts)
+            return self.claim.note.format_map(facts)
         except (KeyError, IndexError, ValueError) as exc:
             raise ValueError(
                 f"claim {self.claim.id!r}: its note names a fact its function does not give: {exc}"

@@ -14,9 +14,6 @@ either, the claim judges both readings.
 
 from __future__ import annotations
 
-from collections.abc import Callable
-from typing import Any
-
 import numpy as np
 from numpy.typing import NDArray
 
@@ -26,10 +23,8 @@ from railride.claims.base import Finding, claim
 from railride.comfort import DEFAULT_BANDS_HZ
 from railride.modal import modes, natural_frequencies
 from railride.model import DOF_NAMES, system_matrices
-from railride.paper import UNKNOWNS
 from railride.results.base import Evidence
 from railride.results.model import EQ14_READINGS, coupled_bending_stiffness_for, force_matrices, moduli_consistency
-from railride.vehicle import Vehicle
 
 COMFORT_BAND_HZ = (
     min(lo for lo, _ in DEFAULT_BANDS_HZ.values()),
@@ -51,13 +46,6 @@ of the entries themselves (a percent of the largest), so no value between the tw
 
 def _mode(ev: Evidence, name: str) -> float:
     return float(ev.compute(natural_frequencies)[name])
-
-
-def _over_unknowns(vehicle: Vehicle, fn: Callable[..., float], *args: Any) -> tuple[float, float]:
-    """``fn(vehicle, *args)`` at each end of what the paper leaves open (:data:`railride.paper.UNKNOWNS`): the spread
-    a reading's tolerance is widened by, as :func:`railride.claims.evaluate` does for the claim's own finding."""
-    ends = [fn(vehicle.replace(**{name: value}), *args) for name, span in UNKNOWNS.items() for value in span]
-    return (min(ends), max(ends))
 
 
 # --------------------------------------------------------------------------- section 2: the model
@@ -188,7 +176,6 @@ def _ei(ev: Evidence, f_hz: float) -> Finding:
     v = ev.vehicle
     beam = float(ev.compute(bending_stiffness_for, f_hz))
     coupled = float(ev.compute(coupled_bending_stiffness_for, f_hz))
-    spread = ev.compute(_over_unknowns, coupled_bending_stiffness_for, f_hz) if ev.paper_vehicle else None
     mass = formatting.sig(v.carbody_mass / v.carbody_length, 4)
     mc = ev.compute(moduli_consistency)
     paper = mc.ei_paper[f_hz]
@@ -208,10 +195,7 @@ def _ei(ev: Evidence, f_hz: float) -> Finding:
         f"from eq. (9) with m_c / L_c = {mass} kg/m; for the coupled bending mode at {f_hz:g} Hz, {coupled_text}",
         reading=f"the free–free beam at {f_hz:g} Hz",
         readings=(
-            (
-                f"the coupled bending mode at {f_hz:g} Hz",
-                Finding(coupled, spread=spread),
-            ),
+            (f"the coupled bending mode at {f_hz:g} Hz", Finding(coupled)),  # its spread: as the claim's (evaluate)
         ),
         facts=facts,
     )

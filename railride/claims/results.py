@@ -515,12 +515,6 @@ def comfort_centre_comparable(ev: Evidence, *, threshold: float = COMPARABLE) ->
     return Finding(abs(top), detail, holds=abs(top) <= threshold and abs(top) < abs(mid))
 
 
-def _over_unknowns(vehicle, track: str) -> tuple[tuple[float, float], list]:
-    """The range of the unknown (the bending damping ratio) and the comfort indices at 250 km/h at its two ends."""
-    name, (lo, hi) = next(iter(UNKNOWNS.items()))
-    return (lo, hi), [comfort_index(vehicle.replace(**{name: x}), SPEED_250_KMH, track) for x in (lo, hi)]
-
-
 def _n_mv_250(ev: Evidence, point: str) -> Finding:
     ci = ev.compute(comfort_index, SPEED_250_KMH, ev.track)
     value = float(getattr(ci, point))
@@ -530,10 +524,8 @@ def _n_mv_250(ev: Evidence, point: str) -> Finding:
             printed_value("n-mv-b2-250") / printed_value("n-mv-b1-250") - 1.0, 0, signed=False
         ),
     }
-    if ev.paper_vehicle:
-        (lo, hi), ends = ev.compute(_over_unknowns, ev.track)
-        at = [float(getattr(c, point)) for c in ends]
-        facts["range"] = f"{formatting.fixed(min(at), 3)}–{formatting.fixed(max(at), 3)}"
+    if ev.paper_vehicle:  # ours over that range: the note's spread (evaluate)
+        lo, hi = UNKNOWNS["bending_damping_ratio"]
         facts["damping"] = f"{formatting.sig(100 * lo, 2)}–{formatting.percent(hi, 0, signed=False)}"
     return Finding(value, comfort_category(value), facts=facts)
 
