@@ -105,9 +105,6 @@ _ACCELERATION_UNITS = {"m/s^2", "m/s2", "ms^-2", "m*s^-2", "m·s^-2", "m.s^-2", 
 _LENGTH_UNITS = {"m": 1.0, "mm": 1e-3}
 
 
-# --------------------------------------------------------------------------- the table of a CSV file
-
-
 # --------------------------------------------------------------------------- a record
 def _stamp_problem(t: NDArray[np.float64], row: Callable[[int], str]) -> str | None:
     """The first time-stamp rule ``t`` breaks, in words, or None."""

@@ -85,15 +85,6 @@ SPREAD_RECORDS = 50
 """Records of the spectral model behind the predicted sampling spread of N_MV (its own precision about 10 %)."""
 
 
-# --------------------------------------------------------------------------- weighting
-
-
-# --------------------------------------------------------------------------- track
-
-
-# --------------------------------------------------------------------------- vehicle
-
-
 # --------------------------------------------------------------------------- statistics
 def window_rms(a: ArrayLike, fs_hz: float, window_s: float = WINDOW_S) -> NDArray[np.float64]:
     """RMS over consecutive, non-overlapping windows of ``window_s`` (last axis = time).

@@ -32,9 +32,6 @@ if TYPE_CHECKING:  # scipy.signal is imported where a TransferFunction is built:
     from scipy import signal
 
 
-HALF_POWER = 1 / math.sqrt(2)
-"""The 3-dB share of the maximum gain: a filter's band in the usual (half-power) sense."""
-
 SENSITIVE_BAND_HZ = (4.0, 16.0)
 """The interval of the body's higher sensitivity to vertical vibration that the paper's section 3 names [Hz]."""
 

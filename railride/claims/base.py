@@ -470,9 +470,6 @@ class Verdict:
         return self.status in (HOLDS, WITHIN)
 
 
-# --------------------------------------------------------------------------- the shared computations
-
-
 # --------------------------------------------------------------------------- the registry
 FUNCTIONS: dict[str, Callable[[Evidence], Finding]] = {}
 """Claim id -> the function that computes it, filled by :func:`claim` as the chapters' claim modules are imported."""

@@ -1,8 +1,8 @@
-"""Figures and tables of the book's comfort chapter (compute/plot pairs, see :mod:`railride.figures.base`).
+"""Figures of the book's comfort chapter (the plots; their data from :mod:`railride.results`).
 
 Paper items: Fig. 2 (gains of ``W_a`` and ``W_b``), Fig. 3 (gain of ``W_ab``)
-and Table 2 (the comfort classes). The weighting filters do not depend on the
-vehicle; :func:`fig02_data` and :func:`fig03_data` take it anyway, so that every
+and Table 2 (the comfort classes, :mod:`railride.tables`). The weighting filters do not depend on the
+vehicle; :func:`railride.results.fig02_data` and :func:`~railride.results.fig03_data` take it anyway, so that every
 figure of the paper has the same ``figNN_data(vehicle)`` signature for
 ``python -m railride reproduce``. The book's own tables and the weighted PSD
 figure of the chapter follow the vehicle they are given.
@@ -115,12 +115,6 @@ def plot_fig03(data: Fig03Data, *, ax=None):
     ax.set_ylabel(r"gain $|W_{ab}(i\,2\pi f)|$ (–)")
     fig.legend(loc="outside upper center", ncols=2)
     return fig
-
-
-# -- Table 2 and the book's tables ----------------------------------------------------------------------------------
-
-
-# -- Convergence of the frequency grid ------------------------------------------------------------------------------
 
 
 # -- The weighted PSD (book-only figure) ----------------------------------------------------------------------------

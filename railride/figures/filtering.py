@@ -1,4 +1,4 @@
-"""Figures of the book's filtering chapter, Figs. 4–8 (compute/plot pairs, see :mod:`railride.figures.base`).
+"""Figures of the book's filtering chapter, Figs. 4–8 (the plots; their data from :mod:`railride.results`).
 
 Figs. 4–6 are kinematic sketches of the wheelset planes of section 4: the
 bogie plane on a harmonic irregularity at the two filtering wavelengths

@@ -1,7 +1,7 @@
-"""Figures of the book's results chapter, Figs. 9–13 (compute/plot pairs, see :mod:`railride.figures.base`).
+"""Figures of the book's results chapter, Figs. 9–13 (the plots; their data from :mod:`railride.results`).
 
-Each ``figNN_data(vehicle, ...)`` computes what the paper's Fig. NN shows for
-any vehicle, each ``plot_figNN(data)`` draws it. The resonance frequencies at
+Each ``figNN_data(vehicle, ...)`` of :mod:`railride.results` computes what the paper's Fig. NN
+shows for any vehicle, each ``plot_figNN(data)`` here draws it. The resonance frequencies at
 which Figs. 9–10 are cut come from :func:`railride.paper.resonance_frequencies`
 (the paper's 1.17, 1.53 and 8 Hz for Table 1, the vehicle's own modes
 otherwise). Every comfort index is solved on a grid built for its vehicle
