@@ -28,7 +28,7 @@ from scipy.stats import gamma, norm
 import railride as rr
 from railride import _checks
 from railride.standard import percentile_95, standard_comfort_index
-from railride.synthesis import WINDOW_S, line_mean_squares, resolving_lines, section_envelope
+from railride.synthesis import WINDOW_S, checked_sections, line_mean_squares, resolving_lines, section_envelope
 
 SPECTRAL_RECORDS = 100
 """Records per speed of :func:`standard_sweep_data` and :func:`rough_share_data`: the standard error of their mean
@@ -155,22 +155,6 @@ def _indices(
     ms = blocks if g2 is None else blocks * g2
     rms = np.sqrt(ms.reshape(*ms.shape[:2], -1, per_window).mean(axis=-1))
     return 6.0 * np.moveaxis(np.asarray(percentile_95(rms)), 0, -1), rms
-
-
-def _sections(sections: object, duration_s: float) -> tuple[float, ...] | None:
-    """The relative amplitudes of a track's sections, checked as :func:`railride.standard.standard_comfort_index`
-    checks them: None, or at most one section per 5-s window."""
-    if sections is None:
-        return None
-    amps = tuple(float(a) for a in np.atleast_1d(_checks.real_array("sections", sections, "(relative amplitudes)")))
-    section_envelope([0.0], amps, 1.0)  # finite, >= 0, not all zero
-    n_win = int(round(duration_s / WINDOW_S))
-    if len(amps) > n_win:
-        raise ValueError(
-            f"sections holds {len(amps)} sections, more than the {n_win} 5-s windows of the zone: a section shorter "
-            "than a window has no rms of its own"
-        )
-    return amps
 
 
 def _records(name: str, value: object) -> int:
@@ -360,7 +344,7 @@ def standard_sweep_data(
     both = _record_lines(vehicle, np.concatenate([speeds, fine]), track, duration_s, f_max_hz)  # one transfer
     lines = _Lines(speeds, both.f_hz, both.ms[: speeds.size], both.period_s, both.duration_s, both.fs_hz)
     fine_lines = _Lines(fine, both.f_hz, both.ms[speeds.size :], both.period_s, both.duration_s, both.fs_hz)
-    amps = _sections(sections, lines.duration_s)
+    amps = checked_sections(sections, int(round(lines.duration_s / WINDOW_S)))
     per_window = int(round(WINDOW_S * lines.fs_hz)) // _BLOCK
     n_mv = np.empty((3, speeds.size, n_rec))
     n_sec = None if amps is None else np.empty_like(n_mv)
@@ -803,7 +787,7 @@ def rough_share_data(
     c = np.atleast_1d(_checks.positive_array("contrasts", contrasts, "")).astype(float)
     lines = _record_lines(vehicle, np.array([speed]), track, duration_s, 40.0)
     n_win = int(round(lines.duration_s / WINDOW_S))
-    tracks = [_sections(s, lines.duration_s) for s in checks]
+    tracks = [checked_sections(s, int(round(lines.duration_s / WINDOW_S))) for s in checks]
     per_window = int(round(WINDOW_S * lines.fs_hz)) // _BLOCK
     blocks = _block_mean_squares(lines, 0, n_rec, seed)
     stationary, _ = _indices(blocks, None, per_window)  # (3, R)
