@@ -7,7 +7,7 @@ import csv
 import io
 from collections.abc import Mapping, Sequence
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -30,13 +30,15 @@ from railride.results.comfort import (
     check_weighting,
 )
 from railride.results.model import Fig01Data
-from railride.results.standard import StandardSweep
 from railride.sensitivity import ComfortSweep
 from railride.vehicle import PAPER_VEHICLE, PARAMETER_RANGES, Vehicle, checked_vehicle
 from railride.weighting import (
     EN12299_WB,
     WeightingConstants,
 )
+
+if TYPE_CHECKING:  # the standard method's module loads scipy.stats: a second the other tables need not wait
+    from railride.results.standard import StandardSweep
 
 _CSV_DIGITS = 10
 """Significant digits of a float in a CSV or Markdown table (:func:`write_csv`, :func:`markdown_table`)."""

@@ -32,17 +32,19 @@ MISTAKES = [
 
 def test_the_command_line_starts_without_the_slow_imports_its_common_commands_do_not_need():
     """scipy.signal, scipy.stats, scipy.optimize and matplotlib take seconds to import: importing the command line
-    needs none of them (a mistake is refused at once), and `railride comfort` only scipy.optimize (the modes); the
-    standard method, the figures and the claims import the rest where they run."""
+    needs none of them (a mistake is refused at once), and `railride comfort` only scipy.optimize (the modes), with
+    its table (--csv) too; the standard method, the figures and the claims import the rest where they run."""
     slow = "('scipy.signal', 'scipy.stats', 'scipy.optimize', 'matplotlib')"
     code = (
         f"import sys; from railride.cli import main; print([m for m in {slow} if m in sys.modules]); "
-        f"main(['comfort', '--speed', '250']); print([m for m in {slow} if m in sys.modules])"
+        f"main(['comfort', '--speed', '250']); print([m for m in {slow} if m in sys.modules]); "
+        f"main(['comfort', '--speed', '250', '--csv']); print([m for m in {slow} if m in sys.modules])"
     )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
     assert out.returncode == 0, out.stderr
     lines = out.stdout.strip().splitlines()
-    assert lines[0] == "[]" and lines[-1] == "['scipy.optimize']", out.stdout
+    printed = [line for line in lines if line.startswith("[")]
+    assert printed == ["[]", "['scipy.optimize']", "['scipy.optimize']"], out.stdout
 
 
 def test_comfort_json_gives_the_three_points_and_the_inputs(run_cli):
