@@ -60,6 +60,9 @@ CRITERIA = ("value", "upper_bound", "lower_bound", "majority", "statement")
 ``lower_bound`` (ours at most / at least the paper's bound, or beyond it within the tolerance), ``majority`` ("most":
 a share above one half), ``statement`` (a sentence its function judges, with its criterion in words)."""
 
+NUMBERED = CRITERIA[:3]
+"""The criteria that judge our number against the paper's printed one (with its tolerance)."""
+
 APPLIES = ("any", "table1")
 """``"any"``: the statement can be judged for any vehicle (at that vehicle's own resonance frequencies);
 ``"table1"``: a number or observation about the paper's own vehicle, shown but not judged for another."""
@@ -176,7 +179,7 @@ class Claim:
             raise ValueError(f"{where}: applies must be one of {APPLIES}, got {self.applies!r}")
         if self.expected not in STATUSES:
             raise ValueError(f"{where}: expected must be one of {STATUSES}, got {self.expected!r}")
-        if self.criterion in ("value", "upper_bound", "lower_bound"):
+        if self.criterion in NUMBERED:
             if not self.printed:
                 raise ValueError(f"{where}: a {self.criterion} claim needs the paper's number as printed (printed)")
             try:
@@ -543,7 +546,7 @@ def judge(c: Claim, finding: Finding, paper_vehicle: bool) -> Verdict:
     'depends on the reading'
     """
     ours = finding.value
-    numbered = c.criterion in ("value", "upper_bound", "lower_bound")
+    numbered = c.criterion in NUMBERED
     deviation = ours / c.paper - 1.0 if (numbered and ours is not None and c.paper) else None
     if not paper_vehicle and c.applies == "table1":
         return Verdict(c, finding, NOT_APPLICABLE, None, paper_vehicle)

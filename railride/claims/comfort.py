@@ -16,7 +16,7 @@ import math
 import numpy as np
 
 from railride import formatting
-from railride.claims.base import HOLDS, Finding, claim, half_unit
+from railride.claims.base import FAILS, HOLDS, Finding, claim, half_unit
 from railride.comfort import DEFAULT_BANDS_HZ
 from railride.paper import threshold as threshold_of
 from railride.results.base import Evidence
@@ -54,7 +54,7 @@ def _symbol(field: str) -> str:
 
 
 def _verdict(holds: bool) -> str:
-    return HOLDS if holds else "does not hold"
+    return HOLDS if holds else FAILS
 
 
 def _levels(r: ReadingLevels) -> str:

@@ -25,9 +25,11 @@ from numpy.typing import ArrayLike, NDArray
 
 import railride as rr
 from railride import _checks, evidence
+from railride.claims.base import FAILS, HOLDS, UNDECIDED
 from railride.paper import threshold
 from railride.results.base import Evidence
 from railride.results.results import (
+    CURVES_FIG10,
     FIG10_PROMINENCE,
     FIG12_PROMINENCE,
     fig10_data,
@@ -46,7 +48,9 @@ WINDOW_COMFORT_KMH = threshold("match-window-comfort").value
 """Window of a match of a minimum of N_MVZ (Fig. 12) [km/h] (``data/claims/thresholds.toml``)."""
 
 
-_FIG10_CLAIMS = (("C", "bounce"), ("B1", "pitch"), ("B2", "pitch"), ("C", "bending"))
+WINDOWS_KMH = (WINDOW_PSD_KMH,) * len(CURVES_FIG10) + (WINDOW_COMFORT_KMH,)
+"""Each match claim's own window: the curves of Fig. 10 (:data:`~railride.results.results.CURVES_FIG10`), then the
+pooled index of Fig. 12 [km/h]."""
 
 
 def copy_band(
@@ -98,7 +102,7 @@ def _match_claims(vehicle: rr.Vehicle, track: str, windows_kmh: Sequence[float] 
     d10 = fig10_data(vehicle, track=track)  # the curves of Fig. 10 and Fig. 12 themselves
     d12 = fig12_data(vehicle, track=track)
     f3 = tuple(d10.resonances_hz[mode] for mode in ("bounce", "pitch", "bending"))
-    windows = [WINDOW_PSD_KMH] * 4 + [WINDOW_COMFORT_KMH] if windows_kmh is None else _grid("windows_kmh", windows_kmh)
+    windows = list(WINDOWS_KMH) if windows_kmh is None else _grid("windows_kmh", windows_kmh)
     if len(windows) != 5:
         raise ValueError(f"windows_kmh must give one window per match claim (5), got {len(windows)}")
 
@@ -115,7 +119,7 @@ def _match_claims(vehicle: rr.Vehicle, track: str, windows_kmh: Sequence[float] 
             windows[i],
             FIG10_PROMINENCE,
         )
-        for i, (point, mode) in enumerate(_FIG10_CLAIMS)
+        for i, (point, mode) in enumerate(CURVES_FIG10)
     ]
     claims.append(
         _Claim(
@@ -233,7 +237,7 @@ class MatchClaims:
         list of str
         """
         return [
-            "holds" if ok else "does not hold" if pw.p_lower <= self.alpha else "not shown"
+            HOLDS if ok else FAILS if pw.p_lower <= self.alpha else UNDECIDED
             for ok, pw in zip(self.survives, self.power, strict=True)
         ]
 
@@ -251,7 +255,7 @@ class MatchClaims:
         """
         from railride.formatting import fixed, percent
 
-        if self.verdicts[i] != "not shown":
+        if self.verdicts[i] != UNDECIDED:
             return ""
         pw, m = self.power[i], self.m[i]
         if m == 0:
@@ -559,14 +563,12 @@ class MatchSensitivity:
         setting = {"scales": "placebo scales"}.get(by, by)  # the name of ``by`` among the settings
         if by not in keys:
             raise ValueError(f"by must be one of {sorted(keys)}, got {by!r}")
-        fixed_settings = {
+        fixed_settings = {  # not the exclusion: each claim's own band follows its window and speed range (copy_band)
             "window": self.window_kmh,
             "prominence": self.prominence_factor,
             "speeds": self.speed_range_kmh,
             "placebo scales": self.scale_range,
-            "exclusion": self.exclusion,
         }
-        del fixed_settings["exclusion"]  # each claim's own band follows its window and speed range (copy_band)
         names = list(dict.fromkeys(self.claim))
         for name, values in fixed_settings.items():
             for c in names if name != setting else ():
@@ -838,6 +840,6 @@ def match_claims(ev: Evidence, windows_kmh: Sequence[float] | None = None) -> Ma
     B1 pitch, B2 pitch, C bending (Fig. 10), the pooled index (Fig. 12); ``windows_kmh``: one per claim, default
     each its own."""
     windows = None if windows_kmh is None else tuple(float(w) for w in windows_kmh)
-    if windows == (WINDOW_PSD_KMH,) * 4 + (WINDOW_COMFORT_KMH,):
+    if windows == WINDOWS_KMH:
         windows = None  # the claims' own windows: one computation with the default call
     return ev.compute(match_claims_data, ev.track, windows_kmh=windows)

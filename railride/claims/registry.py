@@ -15,6 +15,7 @@ from railride.claims.base import (
     FUNCTIONS,
     HOLDS,
     NOT_APPLICABLE,
+    NUMBERED,
     UNDECIDED,
     WITHIN,
     Claim,
@@ -199,14 +200,11 @@ def evaluate(
     return [judge(c, _finding(c, ev), ev.paper_vehicle) for c in _select(chapter, section, ids)]
 
 
-_JUDGED_ON_THE_PAPERS_NUMBER = ("value", "upper_bound", "lower_bound")
-
-
 def _finding(c: Claim, ev: Evidence) -> Finding:
     """What the claim function finds for ``ev``; for a printed number of the paper's vehicle, also ours at the ends of
     what the paper leaves open (:data:`~railride.claims.base.UNKNOWNS`), which widens its tolerance."""
     found = FUNCTIONS[c.id](ev)
-    if not (ev.paper_vehicle and c.criterion in _JUDGED_ON_THE_PAPERS_NUMBER):
+    if not (ev.paper_vehicle and c.criterion in NUMBERED):
         return found
     ends = [FUNCTIONS[c.id](other) for other in _unknown_ends(ev)]
     readings = tuple(

@@ -21,10 +21,10 @@ from numpy.typing import NDArray
 
 from railride import formatting
 from railride.analysis import band_peak, resonance_bands
-from railride.claims.base import Finding, claim
+from railride.claims.base import FAILS, HOLDS, UNDECIDED, Finding, claim
 from railride.claims.filtering import HIGH_SPEED_KMH
 from railride.claims.filtering import N_MAX as FIG7_N_MAX
-from railride.claims.match import WINDOW_COMFORT_KMH, WINDOW_PSD_KMH, match_claims
+from railride.claims.match import WINDOW_COMFORT_KMH, WINDOW_PSD_KMH, WINDOWS_KMH, match_claims
 from railride.comfort import comfort_category, comfort_index
 from railride.geometric import filtering_velocities
 from railride.paper import UNKNOWNS, printed_value, threshold
@@ -202,8 +202,7 @@ def _dense_below(ev: Evidence, f_hz: tuple[float, ...], window_kmh: float) -> fl
 
 
 def _match(ev: Evidence, i: int, window_kmh: float) -> Finding:
-    own = [WINDOW_PSD_KMH] * 4 + [WINDOW_COMFORT_KMH]
-    m = match_claims(ev, [window_kmh if j == i else w for j, w in enumerate(own)])
+    m = match_claims(ev, [window_kmh if j == i else w for j, w in enumerate(WINDOWS_KMH)])
     pw = m.power[i]
     facts = {
         "k": str(m.k[i]),
@@ -221,11 +220,11 @@ def _match(ev: Evidence, i: int, window_kmh: float) -> Finding:
         f"(level {formatting.sig(m.alpha, 2)}, {len(m.claim)} claims); power {formatting.fixed(pw.power, 2)}"
     )
     verdict = m.verdicts[i]
-    if verdict == "not shown":
+    if verdict == UNDECIDED:
         return Finding(None, detail, undecided=m.reason(i), facts=facts)
-    if verdict == "does not hold":
+    if verdict == FAILS:
         detail += f"; fewer matches than chance (lower-tail p = {formatting.sig(pw.p_lower, 2)})"
-    return Finding(None, detail, holds=verdict == "holds", facts=facts)
+    return Finding(None, detail, holds=verdict == HOLDS, facts=facts)
 
 
 def _match_frequencies(ev: Evidence, i: int) -> list[float]:
@@ -361,10 +360,11 @@ def bending_velocities_50_150(ev: Evidence) -> Finding:
         "eqs. (28)-(31), every n": ((28, 29, 30, 31), None),
         "eqs. (30)-(31), every n": ((30, 31), None),
     }
-    found = {name: _band_share(_velocities(ev, eqs, n), f"velocities at {span}") for name, (eqs, n) in cases.items()}
+    v = {name: _velocities(ev, eqs, n) for name, (eqs, n) in cases.items()}
+    found = {name: _band_share(x, f"velocities at {span}") for name, x in v.items()}
     (first, main), *rest = found.items()
-    counts = {name: _in_band(_velocities(ev, *cases[name])) for name in cases}
-    sizes = {name: _velocities(ev, *cases[name]).size for name in cases}
+    counts = {name: _in_band(x) for name, x in v.items()}
+    sizes = {name: x.size for name, x in v.items()}
     keys = list(cases)
     facts = {
         "inside": str(counts[keys[0]][0]),
