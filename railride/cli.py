@@ -299,7 +299,8 @@ def _save_plot(fig: object, path: str) -> None:
 def _cmd_ride(args: argparse.Namespace) -> str:
     """``railride ride RECORD``: EN 12299's comfort of a recorded ride (see :mod:`railride.ride`)."""
     from railride.records import read_record
-    from railride.ride import ZONE_S, ride_comfort
+    from railride.ride import ride_comfort
+    from railride.synthesis import ZONE_S
 
     plot = _plot_path(args.plot)
     vehicle = None if args.vehicle is None else _vehicle(args.vehicle)
@@ -347,13 +348,14 @@ def _cmd_comfort_profile(args: argparse.Namespace, speed_kmh: float) -> str:
         raise ValueError("--profile is the track: it takes no --track")
     from railride.profile import profile_comfort
     from railride.records import read_profile
+    from railride.synthesis import ZONE_S
 
     plot = _plot_path(args.plot)
     vehicle = _vehicle(args.vehicle)
     with _progress("profile", 3 if plot else 2) as bar:
         profile = read_profile(args.profile)
         bar.update()
-        result = profile_comfort(profile, speed_kmh, vehicle, zone_s=300.0 if args.zone_s is None else args.zone_s)
+        result = profile_comfort(profile, speed_kmh, vehicle, zone_s=ZONE_S if args.zone_s is None else args.zone_s)
         bar.update()
         if plot is not None:
             from railride.figures.ride import plot_profile

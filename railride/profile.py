@@ -33,7 +33,8 @@ from railride import _checks
 from railride import formatting as fmt
 from railride.comfort import comfort_category
 from railride.records import MAX_GAP_S, MIN_RATE_HZ, Profile
-from railride.response import POINTS, accepted_vehicle
+from railride.response import DEFAULT_BAND_HZ, POINTS, accepted_vehicle
+from railride.synthesis import ZONE_S
 from railride.track import TRACK_QUALITY, spatial_psd, track_coefficient
 from railride.vehicle import PAPER_VEHICLE, Vehicle
 
@@ -41,7 +42,7 @@ RUN_IN_DECAY = 1e-6
 """The vehicle starts on the profile at rest; the run-in lasts until its slowest mode (or the weighting's) has
 decayed to this share of its start (:func:`railride.simulation.run_in_samples`): about 21 s for Table 1."""
 
-COMFORT_BAND_HZ = (0.5, 20.0)
+COMFORT_BAND_HZ = DEFAULT_BAND_HZ
 """The band of the comfort index (eqs. 26–27) [Hz]: the profile's wavelengths that reach it at the speed,
 ``V / 20 Hz`` to ``V / 0.5 Hz``, are those its PSD is compared with eq. (2) over."""
 
@@ -371,7 +372,7 @@ def profile_comfort(
     speed_kmh: float,
     vehicle: Vehicle = PAPER_VEHICLE,
     *,
-    zone_s: float = 300.0,
+    zone_s: float = ZONE_S,
     fs_hz: float = 400.0,
 ) -> ProfileComfort:
     """EN 12299's ``N_MV`` at C, B1, B2 over every complete zone of a measured profile (module docstring).
@@ -419,17 +420,15 @@ def profile_comfort(
         discrete_vehicle,
         run_in_samples,
     )
-    from railride.standard import zone_indices
-    from railride.synthesis import MAX_RECORD_SAMPLES, WINDOW_S, WheelsetInputs
+    from railride.standard import checked_zone, zone_indices
+    from railride.synthesis import MAX_RECORD_SAMPLES, WheelsetInputs
 
     if not isinstance(profile, Profile):
         raise TypeError(f"profile must be a Profile (railride.records.read_profile), got {type(profile).__name__}")
     vehicle = accepted_vehicle(vehicle)
     speed = float(_checks.speed_kmh(_checks.scalar("speed_kmh", speed_kmh, "km/h")))
     v = speed * _checks.KMH
-    zone = _checks.positive_scalar("zone_s", zone_s, "s")
-    if abs(zone / WINDOW_S - round(zone / WINDOW_S)) > 1e-9 or zone < WINDOW_S:
-        raise ValueError(f"zone_s must be a whole number of {WINDOW_S:g}-s windows, got {zone!r} s")
+    zone, _ = checked_zone(zone_s)
     fs = _checks.positive_scalar("fs_hz", fs_hz, "Hz")
     problem = _sampling_problem(profile, v)
     if problem is not None:
@@ -473,7 +472,7 @@ def profile_comfort(
         speed_kmh=speed,
         vehicle=vehicle,
         zone_s=zone,
-        standard_zone=zone == 300.0,
+        standard_zone=zone == ZONE_S,
         run_in_s=run_in,
         zone_start_m=x[n_run + np.arange(n_zones) * per_zone] - profile.distance_m[0],
         C=n_mv[0],

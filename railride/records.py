@@ -281,7 +281,13 @@ class Record:
         norm = float(np.linalg.norm(mean))
         if len(self.names) != 3 or norm < GRAVITY_SHARE * GRAVITY:
             return None
-        return math.degrees(math.acos(min(1.0, abs(float(mean[self.vertical])) / norm)))
+        return _tilt_deg(mean, self.vertical)
+
+
+def _tilt_deg(mean: NDArray[np.float64], vertical: int) -> float:
+    """The angle between the mean acceleration (gravity) and the axis ``vertical`` [deg]."""
+    norm = float(np.linalg.norm(mean))
+    return math.degrees(math.acos(min(1.0, abs(float(mean[vertical])) / norm)))
 
 
 def vertical_axis(
@@ -331,7 +337,7 @@ def vertical_axis(
         )
     i = int(np.argmax(np.abs(mean)))
     if abs(mean[i]) >= GRAVITY_SHARE * GRAVITY:
-        tilt = math.degrees(math.acos(min(1.0, abs(float(mean[i])) / norm)))
+        tilt = _tilt_deg(mean, i)
         if tilt > MAX_TILT_DEG:
             raise ValueError(
                 f"the phone lies tilted by {tilt:.3g}° (gravity is not along one axis; at most {MAX_TILT_DEG:g}°): "

@@ -35,10 +35,8 @@ from railride.geometric import FilteringFrequencies, filtering_frequencies
 from railride.records import GRAVITY, MIN_RATE_HZ, Record, make_record, resample
 from railride.response import POINTS, accepted_vehicle
 from railride.sperling import SPERLING_BAND_HZ, sperling_wz
+from railride.synthesis import ZONE_S
 from railride.vehicle import PAPER_VEHICLE, Vehicle
-
-ZONE_S = 300.0
-"""EN 12299's zone [s]: five minutes, 60 windows of 5 s, each zone one index."""
 
 PSD_SEGMENT_S = 10.0
 """Segment of Welch's method [s] (Hann window, half overlapping, each segment's mean removed): a resolution of
@@ -403,22 +401,20 @@ def ride_comfort(
     ((1,), True, 10)
     """
     from railride.simulation import apply_weighting, digital_weighting
-    from railride.standard import zone_indices
-    from railride.synthesis import WINDOW_S
+    from railride.standard import checked_zone, zone_indices
     from railride.weighting import EN12299_WD
 
     if not isinstance(record, Record):
         raise TypeError(f"record must be a Record (railride.records.read_record), got {type(record).__name__}")
-    zone = _checks.positive_scalar("zone_s", zone_s, "s")
-    if abs(zone / WINDOW_S - round(zone / WINDOW_S)) > 1e-9 or zone < WINDOW_S:
-        raise ValueError(f"zone_s must be a whole number of {WINDOW_S:g}-s windows, got {zone!r} s")
+    zone, _ = checked_zone(zone_s)
     if speed_kmh is None and (vehicle is not None or track is not None):
         raise ValueError("the model's PSD beside the record needs the running speed (speed_kmh, --speed)")
     speed = None if speed_kmh is None else float(_checks.speed_kmh(_checks.scalar("speed_kmh", speed_kmh, "km/h")))
     filter_vehicle = PAPER_VEHICLE if vehicle is None else accepted_vehicle(vehicle)
     u = resample(record)
     fs = u.fs_hz
-    if u.acceleration.shape[1] < round(zone * fs):  # (n samples cover n / fs seconds)
+    per_zone = int(round(zone * fs))
+    if u.acceleration.shape[1] < per_zone:  # (n samples cover n / fs seconds)
         hint = (
             " (EN 12299); zone_s (--zone-s) sets a shorter zone, which is then not the standard's"
             if zone == ZONE_S
@@ -438,7 +434,6 @@ def ride_comfort(
         w_ad = digital_weighting(fs, weighting=EN12299_WD)
         n_h = zone_indices(apply_weighting(u.acceleration[list(horizontal)], w_ad, start="held"), fs, zone)[1]
         full = np.sqrt(n_mv**2 + np.sum(n_h**2, axis=0))
-    per_zone = int(round(zone * fs))
     w_z = np.array([_sperling(vertical[z * per_zone : (z + 1) * per_zone], fs) for z in range(n_zones)])
     f, psd = welch_psd(vertical, fs)
     filtering: tuple[FilteringFrequencies, ...] = ()
@@ -471,7 +466,7 @@ def ride_comfort(
         weighted=weighted,
         psd_f_hz=f,
         psd=psd,
-        unused_s=(vertical.size - n_zones * round(zone * fs)) / fs,
+        unused_s=(vertical.size - n_zones * per_zone) / fs,
         speed_kmh=speed,
         filtering=filtering,
         filtering_vehicle=filter_vehicle,

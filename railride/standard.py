@@ -69,6 +69,7 @@ from railride.simulation import apply_weighting, carbody_acceleration, digital_w
 from railride.synthesis import (
     MAX_SEED,
     WINDOW_S,
+    ZONE_S,
     checked_sections,
     line_count,
     record_samples,
@@ -154,6 +155,16 @@ def percentile_95(values: ArrayLike, method: str = "linear") -> NDArray[np.float
     return np.percentile(x, 95.0, axis=-1, method=method)
 
 
+def checked_zone(zone_s: object, window_s: float = WINDOW_S) -> tuple[float, int]:
+    """A zone length [s] and its number of windows: a whole number (within 1e-9) of ``window_s``, at least one.
+    Checked once here, for :func:`zone_indices` and for the callers that refuse a zone before any work."""
+    zone = positive_scalar("zone_s", zone_s, "s")
+    per_zone = int(round(zone / window_s))
+    if per_zone < 1 or abs(zone / window_s - per_zone) > 1e-9:
+        raise ValueError(f"zone_s must be a whole number of {window_s:g}-s windows, got {zone!r} s")
+    return zone, per_zone
+
+
 def zone_indices(
     a_weighted: ArrayLike, fs_hz: float, zone_s: float, window_s: float = WINDOW_S
 ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
@@ -202,10 +213,7 @@ def zone_indices(
     x = _checks.real_array("a_weighted", a_weighted, "m/s²", copy=False)
     fs = positive_scalar("fs_hz", fs_hz, "Hz")
     w = positive_scalar("window_s", window_s, "s")
-    zone = positive_scalar("zone_s", zone_s, "s")
-    per_zone = int(round(zone / w))
-    if per_zone < 1 or abs(per_zone - zone / w) > 1e-9 * max(1.0, zone / w):
-        raise ValueError(f"zone_s must be a whole number of {w:g}-s windows, got {zone!r} s")
+    zone, per_zone = checked_zone(zone_s, w)
     m = int(round(w * fs))
     rms5 = window_rms(x[..., : (x.shape[-1] // max(m, 1)) * m], fs, w)
     n_zones = rms5.shape[-1] // per_zone
@@ -531,7 +539,7 @@ def standard_comfort_index(
     track: str = "low",
     *,
     seed: int = 0,
-    duration_s: float = 300.0,
+    duration_s: float = ZONE_S,
     n_realisations: int = 1,
     fs_hz: float = 400.0,
     f_max_hz: float = 40.0,

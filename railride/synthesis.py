@@ -20,6 +20,9 @@ from railride.vehicle import checked_vehicle
 WINDOW_S = 5.0
 """Length of the EN 12299 rms windows [s]: the standard method's, and the shortest a section of a track may be."""
 
+ZONE_S = 300.0
+"""EN 12299's zone [s]: five minutes, 60 windows of 5 s, each zone one index."""
+
 MAX_RECORD_SAMPLES = 2**20
 """Most samples one synthesised record may hold: about 1.05 million, 2 621 s (44 minutes, nine EN 12299 zones) at
 400 Hz. A record is simulated alone, at about 500 B per sample (the four wheelset inputs and rates, each mode's
@@ -177,7 +180,7 @@ def wheelset_inputs(
     *,
     seed: int = 0,
     realisation: int = 0,
-    duration_s: float = 300.0,
+    duration_s: float = ZONE_S,
     fs_hz: float = 400.0,
     f_max_hz: float = 40.0,
     random_amplitudes: bool = True,

@@ -19,8 +19,9 @@ from railride import standard as st
 from railride import synthesis as syn
 from railride.geometric import filtering_frequencies
 from railride.records import GRAVITY, make_record
-from railride.ride import ZONE_S, ride_comfort, synthesised_record
+from railride.ride import ride_comfort, synthesised_record
 from railride.sperling import sperling_weighting
+from railride.synthesis import ZONE_S
 from railride.weighting import EN12299_WD, weighting_gain
 
 V = rr.PAPER_VEHICLE
