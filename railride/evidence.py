@@ -638,20 +638,29 @@ def placebo_test(
     s_lo, s_hi, _ = _scale_range(scale_range, exclusion)
     scales = placebo_scales(n_draws, scale_range, exclusion, seed=seed)
     v = _velocities_between(vehicle, freqs, (lo - w) / s_hi, (hi + w) / s_lo)
-    k = int(_counts(x, v, w, np.ones(1))[0])
-    k_placebo = _counts(x, v, w, scales)
+    k, k_placebo, p = _placebo_p(x, v, w, scales)
     return PlaceboTest(
         m=int(x.size),
         k=k,
         window_kmh=w,
         scales=scales,
         k_placebo=k_placebo,
-        p_value=float((np.sum(k_placebo >= k) + 1) / (scales.size + 1)),
+        p_value=p,
         n_draws=int(scales.size),
         seed=int(seed),
         scale_range=(s_lo, s_hi),
         exclusion=float(exclusion),
     )
+
+
+def _placebo_p(
+    x: NDArray[np.float64], v: NDArray[np.float64], w: float, scales: NDArray[np.float64]
+) -> tuple[int, NDArray[np.int64], float]:
+    """The matches ``k`` of the minima ``x`` within ``w`` of the velocities ``v``, the matches at each placebo scale,
+    and the placebo p-value: the share of scales matching at least as many, counting the true one."""
+    k = int(_counts(x, v, w, np.ones(1))[0])
+    k_placebo = _counts(x, v, w, scales)
+    return k, k_placebo, float((np.sum(k_placebo >= k) + 1) / (scales.size + 1))
 
 
 POWER_MIN = 0.8
@@ -765,9 +774,7 @@ def match_power(
     pool = pool if pool.size else np.zeros(1)
 
     def p_value(xs: NDArray[np.float64]) -> float:
-        xs = np.clip(xs, lo, hi)
-        k = int(_counts(xs, v, w, np.ones(1))[0])
-        return float((np.sum(_counts(xs, v, w, scales) >= k) + 1) / (scales.size + 1))
+        return _placebo_p(np.clip(xs, lo, hi), v, w, scales)[2]
 
     rng = np.random.default_rng(seed)
     draws = rng.choice(pool, size=(n_sims, x.size)) * rng.choice((-1.0, 1.0), size=(n_sims, x.size))
