@@ -17,7 +17,7 @@ from railride import _checks
 from railride._checks import positive_scalar
 from railride.model import point_output_vectors, system_matrices
 from railride.synthesis import WheelsetInputs
-from railride.weighting import second_order_factor
+from railride.weighting import second_order_factor, step_factors
 
 GAIN_CHECK_BAND_HZ = (0.4, 20.0)
 """Band over which the digital weighting is checked against the analog one [Hz]."""
@@ -65,13 +65,10 @@ def _analog_wab_zpk(c: rr.WeightingConstants) -> tuple[NDArray, NDArray, float]:
     def roots(f_hz: float, q: float) -> NDArray[np.complex128]:
         return np.roots(second_order_factor(f_hz, q))  # the second-order factors of railride.weighting
 
-    if not c.has_step:
-        zeros = np.array([0.0, 0.0, -2 * np.pi * c.f3])
-        poles = np.concatenate([roots(c.f1, c.q1), roots(c.f2, c.lowpass_q), roots(c.f4, c.q2)])
-        return zeros, poles, (2 * np.pi * c.f2) ** 2 * 2 * np.pi * c.k * c.f4**2 / c.f3
-    zeros = np.concatenate([[0.0, 0.0, -2 * np.pi * c.f3], roots(c.f5, c.q3)])
-    poles = np.concatenate([roots(c.f1, c.q1), roots(c.f2, c.lowpass_q), roots(c.f4, c.q2), roots(c.f6, c.q4)])
-    gain = (2 * np.pi * c.f2) ** 2 * 2 * np.pi * c.k * c.f4**2 * c.f6**2 / (c.f3 * c.f5**2)
+    f5_2, f6_2, step_num, step_den = step_factors(c)  # the upward step of W_b (none for W_d: factors of 1, no roots)
+    zeros = np.concatenate([[0.0, 0.0, -2 * np.pi * c.f3], np.roots(step_num)])
+    poles = np.concatenate([roots(c.f1, c.q1), roots(c.f2, c.lowpass_q), roots(c.f4, c.q2), np.roots(step_den)])
+    gain = (2 * np.pi * c.f2) ** 2 * 2 * np.pi * c.k * c.f4**2 * f6_2 / (c.f3 * f5_2)
     return zeros, poles, gain
 
 

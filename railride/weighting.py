@@ -254,14 +254,20 @@ def _wa_coefficients(c: WeightingConstants) -> _Coefficients:
     return num, np.polymul(second_order_factor(c.f1, c.q1), second_order_factor(c.f2, c.lowpass_q))
 
 
+def step_factors(c: WeightingConstants) -> tuple[float, float, NDArray[np.float64], NDArray[np.float64]]:
+    """The upward step of ``W_b`` (eq. 21): ``f5²``, ``f6²`` and its numerator and denominator factors; for constants
+    without it (``W_d``, ``f5 = f6 = inf``) the limit, a factor of 1 with ``f6² / f5² -> 1``."""
+    if not c.has_step:
+        return 1.0, 1.0, np.ones(1), np.ones(1)
+    return c.f5**2, c.f6**2, second_order_factor(c.f5, c.q3), second_order_factor(c.f6, c.q4)
+
+
 def _wb_coefficients(c: WeightingConstants) -> _Coefficients:
     """``(num, den)`` of ``W_b`` (or ``W_d``: no upward step), ``den`` monic (eq. 21)."""
-    if not c.has_step:  # f5 = f6 = inf: the step factor is 1, and f6² / f5² -> 1
-        num = 2 * np.pi * c.k * c.f4**2 / c.f3 * np.array([1.0, 2 * np.pi * c.f3])
-        return num, second_order_factor(c.f4, c.q2)
-    gain = 2 * np.pi * c.k * c.f4**2 * c.f6**2 / (c.f3 * c.f5**2)
-    num = gain * np.polymul([1.0, 2 * np.pi * c.f3], second_order_factor(c.f5, c.q3))
-    return num, np.polymul(second_order_factor(c.f4, c.q2), second_order_factor(c.f6, c.q4))
+    f5_2, f6_2, step_num, step_den = step_factors(c)
+    gain = 2 * np.pi * c.k * c.f4**2 * f6_2 / (c.f3 * f5_2)
+    num = gain * np.polymul([1.0, 2 * np.pi * c.f3], step_num)
+    return num, np.polymul(second_order_factor(c.f4, c.q2), step_den)
 
 
 def _wab_coefficients(c: WeightingConstants) -> _Coefficients:
