@@ -377,10 +377,20 @@ def window_statistics(
     r = sum(
         psd[..., i : i + block] @ np.cos(2 * np.pi * np.outer(f[i : i + block], tau)) for i in range(0, f.size, block)
     )  # (..., 3, n_tau): R(tau)
-    var = 4.0 / t_w * np.trapezoid((1 - tau / t_w) * r**2, tau, axis=-1)
+    var, quantile = gamma_rms_quantile(r, tau, t_w, qq)
     ms = r[..., 0]
-    k = ms**2 / var
-    return WindowStatistics(np.sqrt(ms), np.sqrt(var) / ms, np.sqrt(gamma.ppf(qq, k) / k))
+    return WindowStatistics(np.sqrt(ms), np.sqrt(var) / ms, quantile)
+
+
+def gamma_rms_quantile(
+    r: NDArray[np.float64], tau: NDArray[np.float64], window_s: float, q: float
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """From the autocovariance ``R(tau)`` of a signal on ``tau`` = 0 … ``window_s`` (last axis): the variance of
+    its mean square over a window, ``(4/T) ∫_0^T (1 − tau/T) R(tau)² d tau``, and the ``q`` quantile of the
+    window's rms over ``sigma = sqrt(R(0))`` by the Gamma law of that mean and variance (Satterthwaite)."""
+    var = 4.0 / window_s * np.trapezoid((1 - tau / window_s) * r**2, tau, axis=-1)
+    k = r[..., 0] ** 2 / var
+    return var, np.sqrt(gamma.ppf(q, k) / k)
 
 
 # --------------------------------------------------------------------------- the index

@@ -23,11 +23,11 @@ from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from scipy.stats import gamma, norm
+from scipy.stats import norm
 
 import railride as rr
 from railride import _checks
-from railride.standard import percentile_95, standard_comfort_index
+from railride.standard import gamma_rms_quantile, percentile_95, standard_comfort_index
 from railride.synthesis import (
     MAX_SEED,
     WINDOW_S,
@@ -100,7 +100,8 @@ def _gamma_quantile(lines: _Lines, q: float = 0.95) -> tuple[NDArray[np.float64]
 
     The autocovariance ``R(tau) = sum_k ms_k cos(2 pi f_k tau)`` is one inverse FFT of the lines; the window mean
     square has mean ``R(0) = sigma²`` and variance ``(4/T) ∫_0^T (1 − tau/T) R(tau)² d tau``, and a Gamma law with
-    both gives the quantile (Satterthwaite), as :func:`railride.standard.window_statistics` does on a grid.
+    both gives the quantile (:func:`railride.standard.gamma_rms_quantile`, as
+    :func:`railride.standard.window_statistics` on a grid).
     """
     n, n_lines = lines.n, lines.f_hz.size
     m = int(round(WINDOW_S * lines.fs_hz))
@@ -110,9 +111,7 @@ def _gamma_quantile(lines: _Lines, q: float = 0.95) -> tuple[NDArray[np.float64]
         spec = np.zeros((*lines.ms[i : i + 16].shape[:2], n // 2 + 1))
         spec[..., 1 : n_lines + 1] = lines.ms[i : i + 16] * (n / 2)
         r = np.fft.irfft(spec, n=n, axis=-1)[..., : m + 1]
-        var = 4.0 / WINDOW_S * np.trapezoid((1 - tau / WINDOW_S) * r**2, tau, axis=-1)
-        k = r[..., 0] ** 2 / var
-        out[:, i : i + 16] = np.sqrt(r[..., 0]), np.sqrt(gamma.ppf(q, k) / k)
+        out[:, i : i + 16] = np.sqrt(r[..., 0]), gamma_rms_quantile(r, tau, WINDOW_S, q)[1]
     return out[0], out[1]
 
 
