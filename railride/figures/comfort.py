@@ -15,7 +15,8 @@ import numpy as np
 from railride import formatting
 from railride.figures.style import POINT_COLORS, paper_figure, styled
 from railride.response import POINTS
-from railride.results.comfort import F_PLOT_HZ, PAPER_SENSITIVE_RANGE_HZ, Fig02Data, Fig03Data, WeightedPsdData
+from railride.results.comfort import FIG2_RANGE_HZ, Fig02Data, Fig03Data, WeightedPsdData
+from railride.weighting import SENSITIVE_BAND_HZ
 
 # -- Fig. 2 ---------------------------------------------------------------------------------------------------------
 
@@ -68,7 +69,7 @@ def plot_fig02(data: Fig02Data, *, ax=None):
     ax_a.set_ylabel(r"gain $|W_a(i\,2\pi f)|$ (–)")
     ax_b.set_ylabel(r"gain $|W_b(i\,2\pi f)|$ (–)")
     ax_b.set_xlabel("frequency f (Hz)")
-    ax_b.set_xlim(*F_PLOT_HZ)
+    ax_b.set_xlim(*FIG2_RANGE_HZ)
     ax_a.set_ylim(0, 1.25)
     return fig
 
@@ -105,11 +106,11 @@ def plot_fig03(data: Fig03Data, *, ax=None):
     level_db = formatting.sig(-20 * np.log10(data.peak.fraction), 2)
     # a background band (below the data and the grid), so labels over it stay legible
     ax.axvspan(lo, hi, color="#d68910", alpha=0.18, zorder=0.4, lw=0, label=f"within {level_db} dB of its maximum")
-    for i, f0 in enumerate(PAPER_SENSITIVE_RANGE_HZ):
-        label = f"the paper's {PAPER_SENSITIVE_RANGE_HZ[0]:g}–{PAPER_SENSITIVE_RANGE_HZ[1]:g} Hz" if i == 0 else None
+    for i, f0 in enumerate(SENSITIVE_BAND_HZ):
+        label = f"the paper's {SENSITIVE_BAND_HZ[0]:g}–{SENSITIVE_BAND_HZ[1]:g} Hz" if i == 0 else None
         ax.axvline(f0, color="0.35", lw=0.9, ls="--", label=label)
         ax.text(f0 * 1.07, 1.13, f"{f0:g} Hz", color="0.25", va="center")
-    ax.set_xlim(*F_PLOT_HZ)
+    ax.set_xlim(*FIG2_RANGE_HZ)
     ax.set_ylim(0, 1.22)
     ax.set_xlabel("frequency f (Hz)")
     ax.set_ylabel(r"gain $|W_{ab}(i\,2\pi f)|$ (–)")

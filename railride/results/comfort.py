@@ -30,14 +30,8 @@ from railride.weighting import (
     weighting_gain,
 )
 
-PAPER_SENSITIVE_RANGE_HZ = SENSITIVE_BAND_HZ
-"""The range of frequencies where, in the paper's words (section 3), the body is most sensitive [Hz]
-(:data:`railride.weighting.SENSITIVE_BAND_HZ`; :mod:`railride.claims.comfort` judges it)."""
-
 FIG2_RANGE_HZ = (0.1, 400.0)
 """The frequencies of the paper's Figs. 2–3 [Hz]."""
-
-F_PLOT_HZ = FIG2_RANGE_HZ  # the frequency axis of Figs. 2 and 3
 
 
 def check_weighting(weighting: object) -> None:
@@ -48,7 +42,7 @@ def check_weighting(weighting: object) -> None:
 def _plot_grid(n_points: int) -> NDArray[np.float64]:
     if isinstance(n_points, bool) or not isinstance(n_points, (int, np.integer)) or n_points < 2:
         raise ValueError(f"n_points must be an integer >= 2, got {n_points!r}")
-    return np.geomspace(*F_PLOT_HZ, int(n_points))
+    return np.geomspace(*FIG2_RANGE_HZ, int(n_points))
 
 
 @dataclass(frozen=True)
@@ -196,7 +190,7 @@ def fig03_data(
     check_weighting(weighting)
     f = _plot_grid(n_points)
     level = sensitive_level_db() if level_db is None else level_db
-    peak = gain_peak("ab", weighting, fraction=level_share(level), f_range_hz=F_PLOT_HZ)
+    peak = gain_peak("ab", weighting, fraction=level_share(level), f_range_hz=FIG2_RANGE_HZ)
     return Fig03Data(f, weighting_gain(f, "ab", weighting), peak, weighting)
 
 

@@ -44,10 +44,6 @@ SPEEDS_FIG12_KMH = np.arange(20.0, 250.01, 1.0)
 """Speed grid of Figs. 12 and 13 [km/h]."""
 
 
-BENDING_HZ_FIG11 = BENDING_HZ
-"""The paper's bending frequencies of Fig. 11 [Hz]."""
-
-
 BENDING_HZ_FIG13 = tuple(float(x) for x in np.round(np.arange(7.0, 10.001, 0.1), 1))
 """The bending frequencies of Fig. 13 [Hz]: the paper's 7–10 Hz, in 0.1 Hz steps."""
 
@@ -395,7 +391,7 @@ class Fig11Data:
 def fig11_data(
     vehicle: Vehicle,
     *,
-    bending_hz: Sequence[float] = BENDING_HZ_FIG11,
+    bending_hz: Sequence[float] = BENDING_HZ,
     track: str = "low",
     spectrum_speed_kmh: float = 250.0,
     f_hz: Sequence[float] | None = None,
