@@ -130,6 +130,11 @@ def _number(flag: str, text: str) -> float:
         raise ValueError(f"{flag} {short(text, 40)!r} is not a number") from None
 
 
+def _beyond_the_default(args: argparse.Namespace) -> bool:
+    """Whether ``comfort`` is asked for more than N_MVZ by the Gaussian method: another method, index or track."""
+    return args.method != "gaussian" or args.index != "nmv" or args.seed is not None or args.sections is not None
+
+
 def _cmd_comfort(args: argparse.Namespace) -> str:
     speeds = _speeds(args.speed)
     if args.profile is not None:
@@ -138,7 +143,7 @@ def _cmd_comfort(args: argparse.Namespace) -> str:
         return _cmd_comfort_profile(args, speeds[0])
     if args.zone_s is not None or args.plot is not None:
         raise ValueError("--zone-s and --plot apply to --profile only")
-    if args.method != "gaussian" or args.index != "nmv" or args.seed is not None or args.sections is not None:
+    if _beyond_the_default(args):
         return _cmd_comfort_beyond(args, speeds)
     vehicle = _vehicle(args.vehicle)
     one = len(speeds) == 1
@@ -166,16 +171,22 @@ def _cmd_comfort(args: argparse.Namespace) -> str:
         lines = [f"{head}, at {speeds[0]:g} km/h"]
         lines += [f"  {k:3s} {v:6.3f}  {comfort_category(v)}" for k, v in values.items()]
         return "\n".join(lines)
-    lines = [head, f"  {'km/h':>7s}" + "".join(f" {p:>6s}" for p in values)]
+    return _speed_table(head, speeds, values)
+
+
+def _speed_table(title: str, speeds: list[float], values: dict) -> str:
+    """``title`` over a table of one row per speed and one column per point."""
+    lines = [title, f"  {'km/h':>7s}" + "".join(f" {p:>6s}" for p in values)]
     lines += [f"  {v:7g}" + "".join(f" {values[p][i]:6.3f}" for p in values) for i, v in enumerate(speeds)]
     return "\n".join(lines)
 
 
-def _csv(speeds: list[float], values: dict) -> str:
-    """``speed_kmh,N_MV_C,...`` with one row per speed, floats as ``railride reproduce`` writes them."""
+def _csv(speeds: list[float], values: dict, index: str = "N_MV") -> str:
+    """``speed_kmh,N_MV_C,...`` (or another ``index``) with one row per speed, floats as ``railride reproduce``
+    writes them."""
     from railride.tables import csv_text
 
-    columns = {"speed_kmh": speeds, **{f"N_MV_{p}": np.atleast_1d(v) for p, v in values.items()}}
+    columns = {"speed_kmh": speeds, **{f"{index}_{p}": np.atleast_1d(v) for p, v in values.items()}}
     return csv_text(columns).rstrip("\n")
 
 
@@ -211,7 +222,7 @@ def _cmd_comfort_beyond(args: argparse.Namespace, speeds: list[float]) -> str:
         wz = sperling_index(vehicle, speed, args.track)
         values, label = wz.as_dict(), "W_z"
         if args.csv:
-            return _csv(speeds, values).replace("N_MV_", "W_z_")
+            return _csv(speeds, values, "W_z")
         extra = {"band_hz": list(wz.band_hz)}
         where = f"at {speeds[0]:g} km/h" if one else f"at {len(speeds)} speeds"
         title = f"Sperling's W_z {where}, {args.track}-quality track (vertical), {describe_vehicle(vehicle)}"
@@ -245,9 +256,7 @@ def _cmd_comfort_beyond(args: argparse.Namespace, speeds: list[float]) -> str:
         doc = {label: values, "speed_kmh": speed, "track": args.track, **extra, "vehicle": vehicle.as_dict()}
         return _dumps(doc | {"vehicle_description": describe_vehicle(vehicle)})
     if not one:
-        lines = [title, f"  {'km/h':>7s}" + "".join(f" {p:>6s}" for p in values)]
-        lines += [f"  {v:7g}" + "".join(f" {values[p][i]:6.3f}" for p in values) for i, v in enumerate(speeds)]
-        return "\n".join(lines)
+        return _speed_table(title, speeds, values)
     lines = [title] + [f"  {k:3s} {v:6.3f}" + (f" +/- {spread[k]:.3f}" if spread else "") for k, v in values.items()]
     return "\n".join(lines)
 
@@ -341,7 +350,7 @@ def _draw(make: object, path: str) -> None:
 
 def _cmd_comfort_profile(args: argparse.Namespace, speed_kmh: float) -> str:
     """``comfort --profile FILE --speed KMH``: a measured profile through the model (see :mod:`railride.profile`)."""
-    if args.method != "gaussian" or args.index != "nmv" or args.seed is not None or args.sections is not None:
+    if _beyond_the_default(args):
         raise ValueError("--profile runs EN 12299's standard method on the profile: it takes no --method, --index, "
                          "--seed or --sections")  # fmt: skip
     if args.track != "low":
