@@ -13,6 +13,7 @@ from railride.figures.style import POINT_COLORS, paper_figure, styled
 from railride.profile import ProfileComfort
 from railride.response import POINTS
 from railride.ride import RideComfort
+from railride.synthesis import WINDOW_S
 from railride.track import spatial_psd
 
 _MEASURED = "#1f5a99"
@@ -20,6 +21,10 @@ _WEIGHTED = "0.8"
 _P95 = "#c0392b"
 _MODEL = "#2e8b57"
 _PROFILE = "#8e44ad"
+
+
+def _zone_words(result: RideComfort | ProfileComfort) -> str:
+    return f"{result.zone_s:g}-s zones" + ("" if result.standard_zone else ", non-standard")
 
 
 def _zones(ax, starts_min, zone_min) -> None:
@@ -60,7 +65,7 @@ def plot_ride(result: RideComfort, *, ax=None):
     fig, ax = paper_figure("ride", 2, 1, height_in=6.6, ax=ax)
     t_min = np.arange(result.weighted.size) / result.fs_hz / 60.0
     ax[0].plot(t_min, result.weighted, color=_WEIGHTED, lw=0.5, rasterized=True, label="$W_{ab}$-weighted", zorder=1)
-    w_min = 5.0 / 60.0
+    w_min = WINDOW_S / 60.0
     edges = np.arange(result.rms_5s.size + 1) * w_min
     ax[0].stairs(result.rms_5s, edges, baseline=None, color=_MEASURED, lw=1.4, label="its 5-s rms", zorder=4)
     zone_min = result.zone_s / 60.0
@@ -74,7 +79,7 @@ def plot_ride(result: RideComfort, *, ax=None):
     ax[0].set_xlim(0.0, t_min[-1])
     ax[0].set_xlabel("time (min)")
     ax[0].set_ylabel("acceleration (m/s²)")
-    zone = f"{result.zone_s:g}-s zones" + ("" if result.standard_zone else ", non-standard")
+    zone = _zone_words(result)
     ax[0].set_title(f"(a) vertical acceleration and its comfort ({zone})")
 
     f, p = result.psd_f_hz, result.psd
@@ -138,7 +143,7 @@ def plot_profile(result: ProfileComfort, *, ax=None):
     ax[0].set_ylabel("S(Ω) (m²/(rad/m))")
     ax[0].set_title(f"(a) the track: shaded, what reaches 0.5–20 Hz at {result.speed_kmh:g} km/h")
 
-    w_min = 5.0 / 60.0
+    w_min = WINDOW_S / 60.0
     edges = np.arange(result.rms_5s.shape[1] + 1) * w_min
     zone_min = result.zone_s / 60.0
     starts = np.arange(result.C.size) * zone_min
@@ -152,7 +157,7 @@ def plot_profile(result: ProfileComfort, *, ax=None):
     ax[1].set_ylim(0.0, None)
     ax[1].set_xlabel("time after the run-in (min)")
     ax[1].set_ylabel("5-s rms (m/s²)")
-    zone = f"{result.zone_s:g}-s zones" + ("" if result.standard_zone else ", non-standard")
+    zone = _zone_words(result)
     ax[1].set_title(f"(b) the ride: 5-s rms and each zone's $a_{{P95}}$ ({zone})")
     handles = ax[0].get_legend_handles_labels()[0] + ax[1].get_legend_handles_labels()[0]
     fig.legend(handles=handles, loc="outside lower center", ncol=3)
