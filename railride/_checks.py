@@ -57,6 +57,9 @@ MEMORY_BUDGET_BYTES = 2 * 1024**3
 records) is bounded below so that the arrays of one call fit this budget, and it is checked *before* anything
 is allocated; the bounds below say what each costs."""
 
+MAX_SEED = 2**63 - 1
+"""Largest seed of a random draw (any non-negative 64-bit integer)."""
+
 MAX_NODES = 400_000
 """Largest frequency grid solved for a vehicle [nodes]. A solved node keeps 12 complex transfer values (192 B);
 the 7×7 solves run in blocks of :data:`SOLVE_BLOCK` nodes, so a 400 000-node transfer holds 77 MB and its solve

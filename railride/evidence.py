@@ -516,7 +516,7 @@ def placebo_scales(
         If a value is outside its domain.
     """
     n = whole_number("n_draws", n_draws, N_DRAWS_RANGE)
-    seed = whole_number("seed", seed, (0, 2**63 - 1))
+    seed = whole_number("seed", seed, (0, _checks.MAX_SEED))
     lo, hi, x = _scale_range(scale_range, exclusion)
     below = -x - np.log(lo)  # length of the lower piece of ln s
     u = np.random.default_rng(seed).uniform(0.0, below + np.log(hi) - x, size=n)

@@ -542,7 +542,7 @@ def synthesised_profile(
     spread = _checks.scalar("jitter", jitter, "")
     if not 0.0 <= spread <= 0.9:
         raise ValueError(f"jitter must be from 0 to 0.9 (a share of the spacing), got {jitter!r}")
-    seed = _checks.whole_number("seed", seed, (0, 2**63 - 1))
+    seed = _checks.whole_number("seed", seed, (0, _checks.MAX_SEED))
     a = track_coefficient(track)
     n = int(math.floor(length / dx + 1e-9)) + 1
     if n > 2**23:

@@ -574,7 +574,7 @@ def synthesised_record(
     noise = _checks.scalar("noise_m_s2", noise_m_s2, "m/s²")
     if not (math.isfinite(noise) and noise >= 0):
         raise ValueError(f"noise_m_s2 must be finite and >= 0, got {noise_m_s2!r}")
-    seed = _checks.whole_number("seed", seed, (0, 2**63 - 1))
+    seed = _checks.whole_number("seed", seed, (0, _checks.MAX_SEED))
     fs = 400.0
     sim_s = math.ceil(duration + 1.0)  # one period of the synthesised track, beyond the last stamp
     inputs = wheelset_inputs(vehicle, speed, track, seed=seed, duration_s=float(sim_s), fs_hz=fs)

@@ -67,7 +67,6 @@ from railride._checks import flag, positive_scalar, whole_number
 from railride.response import accepted_vehicle, band_integrals, resolved_transfer
 from railride.simulation import apply_weighting, carbody_acceleration, digital_weighting, discrete_vehicle
 from railride.synthesis import (
-    MAX_SEED,
     WINDOW_S,
     ZONE_S,
     checked_sections,
@@ -643,7 +642,7 @@ def standard_comfort_index(
     if speeds.ndim > 1:
         raise ValueError(f"speed_kmh must be a number or a one-dimensional array, got shape {speeds.shape}")
     track_coefficient(track)
-    seed = whole_number("seed", seed, (0, MAX_SEED))
+    seed = whole_number("seed", seed, (0, _checks.MAX_SEED))
     n_real = whole_number("n_realisations", n_realisations, (1, 1000))
     random_amplitudes = flag("random_amplitudes", random_amplitudes)
     if progress is not None:

@@ -12,7 +12,7 @@ from numpy.typing import ArrayLike, NDArray
 
 import railride as rr
 from railride import _checks
-from railride._checks import flag, positive_scalar, speed_ms, whole_number
+from railride._checks import MAX_SEED, flag, positive_scalar, speed_ms, whole_number
 from railride.response import grid_problem, modal_resonances
 from railride.track import temporal_psd, track_coefficient
 from railride.vehicle import checked_vehicle
@@ -34,10 +34,6 @@ MAX_TOTAL_SAMPLES = 2**23
 """Most samples one call may simulate over all its speeds and records: 8.4 million, 69 records of 5 minutes at
 400 Hz. The records run one after another (memory as one record: 280 MiB measured), at about 2.5 µs of CPU per
 sample on the project's 2-core machine: 21 s at the bound."""
-
-
-MAX_SEED = 2**63 - 1
-"""Largest seed (any non-negative 64-bit integer)."""
 
 
 SECTION_TRANSITION = 0.1

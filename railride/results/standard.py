@@ -29,7 +29,6 @@ import railride as rr
 from railride import _checks
 from railride.standard import gamma_rms_quantile, percentile_95, standard_comfort_index
 from railride.synthesis import (
-    MAX_SEED,
     WINDOW_S,
     checked_sections,
     line_mean_squares,
@@ -343,7 +342,7 @@ def standard_sweep_data(
     if speeds.ndim != 1:
         raise ValueError(f"speed_kmh must be a number or a one-dimensional array, got shape {speeds.shape}")
     n_rec = _records("n_realisations", n_realisations)
-    seed = _checks.whole_number("seed", seed, (0, MAX_SEED))
+    seed = _checks.whole_number("seed", seed, (0, _checks.MAX_SEED))
     step = _checks.positive_scalar("fine_step_kmh", fine_step_kmh, "km/h")
     lo, hi = float(speeds.min()), float(speeds.max())
     fine = np.arange(lo, hi + 1e-9 * max(1.0, hi), step) if hi > lo else speeds[:1].copy()
@@ -789,7 +788,7 @@ def rough_share_data(
     speed = float(_checks.speed_kmh(_checks.scalar("speed_kmh", speed_kmh, "km/h")))
     n_rec = _records("n_realisations", n_realisations)
     n_sim = _checks.whole_number("n_simulated", n_simulated, (2, 1000))
-    seed = _checks.whole_number("seed", seed, (0, MAX_SEED))
+    seed = _checks.whole_number("seed", seed, (0, _checks.MAX_SEED))
     c = np.atleast_1d(_checks.positive_array("contrasts", contrasts, "")).astype(float)
     lines = _record_lines(vehicle, np.array([speed]), track, duration_s, 40.0)
     n_win = int(round(lines.duration_s / WINDOW_S))
