@@ -228,8 +228,22 @@ def _wab2(f_hz: NDArray[np.float64]) -> NDArray[np.float64]:
     return rr.weighting_gain(f_hz, "ab") ** 2
 
 
+def _weight_squared(weighting: object) -> Callable[[NDArray[np.float64]], NDArray[np.float64]]:
+    """``|W_ab|²`` of ``weighting`` as a function of the frequency [Hz] (EN 12299's: :func:`_wab2`)."""
+    if not isinstance(weighting, rr.WeightingConstants):
+        raise TypeError(f"weighting must be a WeightingConstants, got {type(weighting).__name__}")
+    if weighting == rr.EN12299_WB:
+        return _wab2
+    return lambda f_hz: rr.weighting_gain(f_hz, "ab", weighting) ** 2
+
+
 def _weighted_mean_square(
-    model: rr.Vehicle | rr.PointTransfer, speeds: NDArray[np.float64], track: str, band_hz: object, what: str
+    model: rr.Vehicle | rr.PointTransfer,
+    speeds: NDArray[np.float64],
+    track: str,
+    band_hz: object,
+    what: str,
+    weighting: rr.WeightingConstants = rr.EN12299_WB,
 ) -> tuple[rr.PointTransfer, NDArray[np.float64], tuple[float, float]]:
     """The transfer and ``(1/pi) ∫_band G |H_ab|² d omega`` per (flattened) speed and point, on a checked grid.
 
@@ -240,13 +254,14 @@ def _weighted_mean_square(
     if not isinstance(band_hz, (tuple, list)) or len(band_hz) != 2:
         raise TypeError(f"band_hz must be a pair (lower, upper) in Hz, got {_checks.show(band_hz)}")
     band = _checks.band("band_hz", *band_hz)
+    w2 = _weight_squared(weighting)
     if isinstance(model, rr.Vehicle):
-        transfer, ms = resolved_transfer(model, [band] * 3, speeds, SIGMA_STEP_HZ, _wab2, what, track)
+        transfer, ms = resolved_transfer(model, [band] * 3, speeds, SIGMA_STEP_HZ, w2, what, track)
         return transfer, ms, band
     if not isinstance(model, rr.PointTransfer):
         raise TypeError(f"model must be a Vehicle or a PointTransfer, got {type(model).__name__}")
     remedy = "pass the vehicle itself, or solve the transfer on railride.comfort_grid(vehicle=vehicle, speed_kmh=...)"
-    ms = band_integrals(model, speeds, track, [band] * 3, _wab2(model.f_hz), what, remedy)
+    ms = band_integrals(model, speeds, track, [band] * 3, w2(model.f_hz), what, remedy)
     return model, ms.reshape(-1, 3), band
 
 
@@ -314,6 +329,7 @@ def window_statistics(
     band_hz: tuple[float, float],
     window_s: float = WINDOW_S,
     q: float = 0.95,
+    weighting: rr.WeightingConstants = rr.EN12299_WB,
 ) -> WindowStatistics:
     """How the 5-s rms values of the weighted acceleration scatter about sigma, from the spectrum alone.
 
@@ -346,6 +362,8 @@ def window_statistics(
         Window length [s].
     q : float
         Quantile, between 0 and 1.
+    weighting : WeightingConstants
+        The constants of ``W_ab`` (EN 12299's by default).
 
     Returns
     -------
@@ -364,12 +382,12 @@ def window_statistics(
     if not 0 < qq < 1:
         raise ValueError(f"q must be between 0 and 1, got {q!r}")
     speeds = _checks.speed_kmh(speed_kmh)
-    transfer, _, band = _weighted_mean_square(model, speeds, track, band_hz, "the window statistics")
+    transfer, _, band = _weighted_mean_square(model, speeds, track, band_hz, "the window statistics", weighting)
     f = transfer.f_hz
     from railride.response import band_weights
 
     _checks.evaluations(speeds.size, f.size * 4, "the window statistics")
-    w = band_weights(f, *band) * _wab2(f) / np.pi  # per rad/s -> one-sided, with d omega
+    w = band_weights(f, *band) * _weight_squared(weighting)(f) / np.pi  # per rad/s -> one-sided, with d omega
     psd = rr.acceleration_psd(transfer, speeds, track) * w  # (..., 3, n_f): sigma² = sum over f
     tau = np.linspace(0.0, t_w, 1001)
     block = max(1, 2**22 // tau.size)  # frequency nodes per cosine table (at most 32 MB)

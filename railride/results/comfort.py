@@ -943,7 +943,7 @@ def window_quantile_ratio(
         Track quality; the ratio does not depend on it (the spectrum only scales).
     weighting : WeightingConstants
         The weighting of the acceleration (EN 12299's by default; :func:`printed_weighting` for eq. (20) as
-        printed): the transfer is scaled by the ratio of its gain to EN 12299's, which the window statistics apply.
+        printed), which the window statistics apply.
 
     Returns
     -------
@@ -965,18 +965,13 @@ def window_quantile_ratio(
     >>> {p: round(x, 2) for p, x in r.items()}
     {'C': 1.23, 'B1': 1.2, 'B2': 1.23}
     """
-    from dataclasses import replace
-
     from railride.standard import window_statistics
 
     vehicle = checked_vehicle("vehicle", vehicle)
     check_weighting(weighting)
     transfer = point_transfer(vehicle, comfort_grid(vehicle=vehicle, speed_kmh=speed_kmh, weighting=weighting))
-    if weighting != EN12299_WB:
-        f = transfer.f_hz
-        transfer = replace(transfer, h=transfer.h * (weighting_gain(f, "ab", weighting) / weighting_gain(f, "ab")))
     out = {}
     for k, p in enumerate(POINTS):
-        stats = window_statistics(transfer, speed_kmh, track, band_hz=DEFAULT_BANDS_HZ[p])
+        stats = window_statistics(transfer, speed_kmh, track, band_hz=DEFAULT_BANDS_HZ[p], weighting=weighting)
         out[p] = float(np.asarray(stats.p95_over_sigma)[k])
     return out
