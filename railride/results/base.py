@@ -15,6 +15,11 @@ from railride.paper import BENDING_HZ, is_paper_vehicle
 from railride.vehicle import PAPER_VEHICLE, Vehicle, checked_vehicle
 
 
+def fine_bending_hz(lo_hz: float, hi_hz: float) -> tuple[float, ...]:
+    """The bending frequencies from ``lo_hz`` to ``hi_hz`` in 0.1 Hz steps, as Fig. 13 and its claims scan them."""
+    return tuple(float(x) for x in np.round(np.arange(lo_hz, hi_hz + 1e-9, 0.1), 1))
+
+
 class Evidence:
     """A vehicle, a track, and everything computed for them, each computed once.
 
@@ -77,8 +82,7 @@ class Evidence:
         >>> Evidence(rr.PAPER_VEHICLE, bending_hz=[8.0, 8.5]).bending_hz_fine
         (8.0, 8.1, 8.2, 8.3, 8.4, 8.5)
         """
-        lo, hi = min(self.bending_hz), max(self.bending_hz)
-        return tuple(float(x) for x in np.round(np.arange(lo, hi + 1e-9, 0.1), 1))
+        return fine_bending_hz(min(self.bending_hz), max(self.bending_hz))
 
     def compute(self, fn: Callable[..., Any], *args: Hashable, **kwargs: Hashable) -> Any:
         """``fn(vehicle, *args, **kwargs)``, computed on the first call and remembered.

@@ -29,7 +29,7 @@ from railride.geometric import FilterFamily, filtering_family, filtering_velocit
 from railride.modal import natural_frequencies
 from railride.paper import BENDING_HZ, is_paper_vehicle, printed_value, resonance_frequencies, threshold
 from railride.response import POINTS, PointTransfer, acceleration_psd, accepted_vehicle, point_transfer
-from railride.results.base import Evidence
+from railride.results.base import Evidence, fine_bending_hz
 from railride.vehicle import PAPER_VEHICLE, Vehicle, checked_vehicle  # noqa: F401 (PAPER_VEHICLE: the doctests)
 
 F_FIG9_HZ = np.linspace(0.2, 20.0, 1981)
@@ -44,7 +44,7 @@ SPEEDS_FIG12_KMH = np.arange(20.0, 250.01, 1.0)
 """Speed grid of Figs. 12 and 13 [km/h]."""
 
 
-BENDING_HZ_FIG13 = tuple(float(x) for x in np.round(np.arange(7.0, 10.001, 0.1), 1))
+BENDING_HZ_FIG13 = fine_bending_hz(min(BENDING_HZ), max(BENDING_HZ))
 """The bending frequencies of Fig. 13 [Hz]: the paper's 7–10 Hz, in 0.1 Hz steps."""
 
 
