@@ -223,11 +223,15 @@ def _spread(found: Finding, ends: list[Finding | None]) -> Finding:
 
 def _unknown_ends(ev: Evidence) -> tuple[Evidence, ...]:
     """The vehicle at each end of every unknown's range, each an Evidence kept with ``ev`` (computed once)."""
-    return ev.compute(_ends, ev.track)
+    return ev.compute(_ends, ev.track, ev.bending_hz)
 
 
-def _ends(vehicle: Vehicle, track: str) -> tuple[Evidence, ...]:
-    return tuple(Evidence(vehicle.replace(**{name: value}), track) for name, span in UNKNOWNS.items() for value in span)
+def _ends(vehicle: Vehicle, track: str, bending_hz: tuple[float, ...]) -> tuple[Evidence, ...]:
+    return tuple(
+        Evidence(vehicle.replace(**{name: value}), track, bending_hz=bending_hz)
+        for name, span in UNKNOWNS.items()
+        for value in span
+    )  # on the chapter's inputs, as the claim itself
 
 
 COUNTED = (HOLDS, WITHIN, FAILS, UNDECIDED, DEPENDS, NOT_APPLICABLE)

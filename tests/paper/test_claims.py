@@ -150,6 +150,16 @@ def test_what_the_paper_leaves_open_widens_the_tolerance_for_its_vehicle_only():
     assert judge(_claim("value"), found, paper_vehicle=False).status == FAILS  # another vehicle: its own, known
 
 
+def test_the_ends_of_what_the_paper_leaves_open_keep_the_chapters_inputs():
+    from railride.claims.registry import _unknown_ends
+
+    ev = Evidence(rr.PAPER_VEHICLE, "high", bending_hz=[6.0, 8.0])
+    ends = _unknown_ends(ev)
+    ((name, span),) = rr.paper.UNKNOWNS.items()
+    assert [getattr(e.vehicle, name) for e in ends] == list(span)
+    assert all(e.track == "high" and e.bending_hz == (6.0, 8.0) for e in ends)
+
+
 def test_most_means_more_than_half():
     c = _claim("majority")
     assert judge(c, Finding(0.51), True).status == HOLDS
